@@ -1,0 +1,68 @@
+#pragma once
+// The scene description as read from a scene file (scenes/*.yaml): what is where at t = 0.
+// Poses are in the world frame W (z up). SI units.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace ringtoss {
+
+enum class RingProfile { kRound, kFlat, kDented };
+
+const char* RingProfileName(RingProfile profile);
+
+struct RobotSpec {
+  std::filesystem::path urdf_path;  // as resolved (relative to the scene file's folder)
+  Eigen::Isometry3d X_WBase = Eigen::Isometry3d::Identity();  // pose of the URDF root link
+  std::map<std::string, double> initial_positions;            // joint name -> rad or m; others 0
+  std::map<std::string, double> acceleration_limits;          // joint name -> rad/s² or m/s²
+  double gripper_force_limit_N = 40.0;
+};
+
+struct RingSpec {
+  double major_radius_m = 0.10;  // centre of the tube to the ring's axis
+  double minor_radius_m = 0.03;  // tube radius
+  double mass_kg = 0.001;
+  double friction = 1.0;           // sliding friction coefficient
+  double spinning_friction_m = 0.0;  // torsional friction, a length (Bullet's convention)
+  double rolling_friction_m = 0.0;
+  RingProfile profile = RingProfile::kRound;
+  Eigen::Isometry3d X_WRing = Eigen::Isometry3d::Identity();  // ring frame: origin at the centre, z along the axis
+};
+
+// A static box (the platform the ring starts on). Its frame is at the box's centre.
+struct BoxSpec {
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  // full extents
+  double friction = 1.0;
+  Eigen::Isometry3d X_WBox = Eigen::Isometry3d::Identity();
+};
+
+// A static cylinder (the peg). Its frame is at the cylinder's centre, z along its axis.
+struct CylinderSpec {
+  double radius_m = 0.0;
+  double length_m = 0.0;
+  double friction = 1.0;
+  Eigen::Isometry3d X_WCylinder = Eigen::Isometry3d::Identity();
+};
+
+struct GroundSpec {
+  bool enabled = true;
+  double height_m = 0.0;  // z of the ground plane
+  double friction = 1.0;
+};
+
+struct Scene {
+  std::filesystem::path source_path;  // the scene file, as given to the loader
+  RobotSpec robot;
+  RingSpec ring;
+  BoxSpec platform;
+  CylinderSpec peg;
+  GroundSpec ground;
+  Eigen::Vector3d gravity_W{0.0, 0.0, -9.81};  // m/s²
+  double time_step_s = 0.001;
+};
+
+}  // namespace ringtoss

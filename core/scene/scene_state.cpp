@@ -1,0 +1,77 @@
+#include "core/scene/scene_state.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.h"
+#include "core/math/pose.h"
+
+namespace ringtoss {
+namespace {
+
+constexpr double kLimitTolerance = 1e-12;
+
+void CheckPoseFinite(const Eigen::Isometry3d& X, const char* what) {
+  if (!IsFinite(X)) throw InputError(std::string(what) + " pose must be finite");
+}
+
+}  // namespace
+
+void CheckPositionLimits(const RobotModel& robot, const Eigen::VectorXd& q) {
+  if (q.size() != robot.num_positions()) {
+    std::ostringstream msg;
+    msg << "expected " << robot.num_positions() << " joint positions, got " << q.size();
+    throw InputError(msg.str());
+  }
+  for (int i = 0; i < robot.num_positions(); ++i) {
+    const Joint& joint = robot.joints()[robot.movable_joints()[i]];
+    if (!std::isfinite(q(i))) throw InputError("joint " + joint.name + " position must be finite");
+    if (q(i) < joint.limits.lower - kLimitTolerance || q(i) > joint.limits.upper + kLimitTolerance) {
+      std::ostringstream msg;
+      msg.precision(6);
+      msg << std::fixed << "joint " << joint.name << " = " << q(i)
+          << (joint.type == JointType::kPrismatic ? " m" : " rad") << " is outside its limits ["
+          << joint.limits.lower << ", " << joint.limits.upper << "]";
+      throw LimitError(msg.str());
+    }
+  }
+}
+
+SceneState::SceneState(LoadedScene loaded)
+    : scene_(std::move(loaded.scene)), robot_(std::move(loaded.robot)), q_(robot_.num_positions()) {
+  q_.setZero();
+  for (const auto& [name, position] : scene_.robot.initial_positions) {
+    q_(robot_.joints()[robot_.GetJointIndex(name)].q_index) = position;
+  }
+  CheckPositionLimits(robot_, q_);
+}
+
+void SceneState::SetPositions(const Eigen::VectorXd& q) {
+  CheckPositionLimits(robot_, q);
+  q_ = q;
+}
+
+void SceneState::SetJointPosition(std::string_view joint_name, double position) {
+  const Joint& joint = robot_.joints()[robot_.GetJointIndex(joint_name)];
+  if (joint.q_index < 0) throw InputError("joint " + joint.name + " is fixed");
+  Eigen::VectorXd q = q_;
+  q(joint.q_index) = position;
+  SetPositions(q);
+}
+
+void SceneState::SetRingPose(const Eigen::Isometry3d& X_WRing) {
+  CheckPoseFinite(X_WRing, "ring");
+  scene_.ring.X_WRing = X_WRing;
+}
+
+void SceneState::SetPegPose(const Eigen::Isometry3d& X_WPeg) {
+  CheckPoseFinite(X_WPeg, "peg");
+  scene_.peg.X_WCylinder = X_WPeg;
+}
+
+void SceneState::SetPlatformPose(const Eigen::Isometry3d& X_WPlatform) {
+  CheckPoseFinite(X_WPlatform, "platform");
+  scene_.platform.X_WBox = X_WPlatform;
+}
+
+}  // namespace ringtoss

@@ -1,0 +1,49 @@
+#pragma once
+// The live scene the shell works on: the loaded scene, its robot model and the current
+// configuration (joint positions, ring/peg/platform poses). Every setter validates first and
+// changes nothing when it throws.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <string_view>
+
+#include "core/model/robot_model.h"
+#include "core/scene/scene.h"
+#include "core/scene/scene_loader.h"
+
+namespace ringtoss {
+
+class SceneState {
+ public:
+  explicit SceneState(LoadedScene loaded);
+  static SceneState LoadFile(const std::filesystem::path& scene_path) {
+    return SceneState(LoadSceneFile(scene_path));
+  }
+
+  // The scene as currently posed (ring/peg/platform poses reflect the setters below).
+  const Scene& scene() const { return scene_; }
+  const RobotModel& robot() const { return robot_; }
+  // Current joint positions, one per movable joint.
+  const Eigen::VectorXd& q() const { return q_; }
+
+  // Throws LimitError naming the first joint outside its limits, InputError for a wrong size or NaN.
+  void SetPositions(const Eigen::VectorXd& q);
+  // Throws InputError for an unknown or fixed joint, LimitError outside the limits.
+  void SetJointPosition(std::string_view joint_name, double position);
+
+  // Throws InputError when the pose is not finite.
+  void SetRingPose(const Eigen::Isometry3d& X_WRing);
+  void SetPegPose(const Eigen::Isometry3d& X_WPeg);
+  void SetPlatformPose(const Eigen::Isometry3d& X_WPlatform);
+
+ private:
+  Scene scene_;
+  RobotModel robot_;
+  Eigen::VectorXd q_;
+};
+
+// Throws LimitError when q(i) lies outside joint i's position limits (tolerance 1e-12).
+void CheckPositionLimits(const RobotModel& robot, const Eigen::VectorXd& q);
+
+}  // namespace ringtoss

@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests for core: every tests/unit/*_test.cpp. RINGTOSS_SOURCE_DIR lets tests find scenes/.
+file(GLOB RINGTOSS_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
+add_executable(ringtoss_unit_tests ${RINGTOSS_UNIT_TESTS})
+target_link_libraries(ringtoss_unit_tests PRIVATE ringtoss_core ringtoss_shell GTest::gtest_main)
+target_compile_definitions(ringtoss_unit_tests PRIVATE RINGTOSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(ringtoss_unit_tests DISCOVERY_TIMEOUT 60)
+
+# Cross-checks against KDL (a second kinematics library).
+add_subdirectory(kdl)
+
+# Golden tests: tests/golden/NAME.rts with NAME.stdout, NAME.stderr, NAME.status beside it.
+add_subdirectory(golden)
+
+if(RINGTOSS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+if(RINGTOSS_FUZZ)
+  add_subdirectory(fuzz)
+endif()
