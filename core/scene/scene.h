@@ -20,6 +20,8 @@ struct RobotSpec {
   std::map<std::string, double> initial_positions;            // joint name -> rad or m; others 0
   std::map<std::string, double> acceleration_limits;          // joint name -> rad/s² or m/s²
   double gripper_force_limit_N = 40.0;
+  // Default frame of fk/jacobian/ik (a link of the URDF); empty: the URDF's last link.
+  std::string tool_frame;
 };
 
 struct RingSpec {

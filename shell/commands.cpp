@@ -1,0 +1,14 @@
+#include "shell/commands.h"
+
+namespace ringtoss::shell {
+
+CommandTable BuildCommandTable() {
+  CommandTable table;
+  RegisterBasicCommands(table);
+  RegisterSceneCommands(table);
+  RegisterShowCommands(table);
+  RegisterKinematicsCommands(table);
+  return table;
+}
+
+}  // namespace ringtoss::shell

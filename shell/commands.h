@@ -1,0 +1,14 @@
+#pragma once
+// Registration of the shell's commands, one function per group (one file each).
+// A later command group adds its file and one line to BuildCommandTable().
+
+#include "shell/command_table.h"
+
+namespace ringtoss::shell {
+
+void RegisterBasicCommands(CommandTable& table);       // help, echo, source, quit
+void RegisterSceneCommands(CommandTable& table);       // load, set joint(s), set BODY pose
+void RegisterShowCommands(CommandTable& table);        // show ...
+void RegisterKinematicsCommands(CommandTable& table);  // fk, jacobian
+
+}  // namespace ringtoss::shell

@@ -1,0 +1,122 @@
+// load, set joints, set joint, set ring|peg|platform pose.
+
+#include <ostream>
+
+#include "core/errors.h"
+#include "core/math/pose.h"
+#include "shell/commands.h"
+#include "shell/format.h"
+#include "shell/session.h"
+
+namespace ringtoss::shell {
+namespace {
+
+bool IsAngular(const Joint& joint) { return joint.type != JointType::kPrismatic; }
+
+// A value as the user typed it, converted to SI: degrees only for angular joints, with `deg`.
+double ToJointUnits(const Joint& joint, double value, bool degrees) {
+  return degrees && IsAngular(joint) ? DegToRad(value) : value;
+}
+
+void Load(CommandContext& c) {
+  const auto path = c.session.ResolvePath(c.args.word("SCENE"));
+  // Build the new state completely before replacing the old one.
+  auto loaded = std::make_unique<SceneState>(SceneState::LoadFile(path));
+  c.session.scene = std::move(loaded);
+  const SceneState& scene = *c.session.scene;
+  c.session.out << "loaded " << path.string() << ": robot " << scene.robot().name() << " ("
+                << scene.robot().num_positions() << " joint positions), ring "
+                << RingProfileName(scene.scene().ring.profile) << "\n";
+}
+
+void SetJoints(CommandContext& c) {
+  SceneState& scene = c.session.RequireScene();
+  const RobotModel& robot = scene.robot();
+  const std::vector<double> values = c.args.numbers("Q");
+  if (static_cast<int>(values.size()) != robot.num_positions()) {
+    std::string names;
+    for (const auto& name : robot.position_names()) names += " " + name;
+    throw InputError("expected " + std::to_string(robot.num_positions()) + " values (" + names.substr(1) +
+                     "), got " + std::to_string(values.size()));
+  }
+  const bool degrees = c.args.has("UNIT") && c.args.word("UNIT") == "deg";
+  Eigen::VectorXd q(robot.num_positions());
+  for (int i = 0; i < robot.num_positions(); ++i) {
+    q(i) = ToJointUnits(robot.joints()[robot.movable_joints()[i]], values[i], degrees);
+  }
+  scene.SetPositions(q);
+}
+
+void SetJoint(CommandContext& c) {
+  SceneState& scene = c.session.RequireScene();
+  const RobotModel& robot = scene.robot();
+  const Joint& joint = robot.joints()[robot.GetJointIndex(c.args.word("NAME"))];
+  const bool degrees = c.args.has("UNIT") && c.args.word("UNIT") == "deg";
+  if (degrees && !IsAngular(joint)) throw InputError("joint " + joint.name + " is prismatic: its value is in m, not deg");
+  scene.SetJointPosition(joint.name, ToJointUnits(joint, c.args.number("VALUE"), degrees));
+}
+
+Eigen::Isometry3d PoseFromArgs(const Args& args) {
+  const Eigen::Vector3d p(args.number("X"), args.number("Y"), args.number("Z"));
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
+  if (args.has("ROLL")) rpy = Eigen::Vector3d(args.number("ROLL"), args.number("PITCH"), args.number("YAW"));
+  if (args.has("UNIT") && args.word("UNIT") == "deg") rpy *= DegToRad(1.0);
+  return MakePose(p, rpy);
+}
+
+std::vector<ArgSpec> PoseArgs() {
+  return {{.name = "X", .kind = ArgKind::kNumber},
+          {.name = "Y", .kind = ArgKind::kNumber},
+          {.name = "Z", .kind = ArgKind::kNumber},
+          {.name = "ROLL", .kind = ArgKind::kNumber, .optional = true, .group = "rpy"},
+          {.name = "PITCH", .kind = ArgKind::kNumber, .optional = true, .group = "rpy"},
+          {.name = "YAW", .kind = ArgKind::kNumber, .optional = true, .group = "rpy"},
+          {.name = "UNIT", .kind = ArgKind::kChoice, .optional = true, .choices = {"deg", "rad"}}};
+}
+
+}  // namespace
+
+void RegisterSceneCommands(CommandTable& table) {
+  table.Add({.name = "load",
+             .args = {{.name = "SCENE", .kind = ArgKind::kPath}},
+             .summary = "load a scene file (YAML) and the robot it names",
+             .help = "Replaces the current scene, robot and joint positions with those of SCENE.\n"
+                     "A relative SCENE resolves against the folder of the running script.\n"
+                     "On any error the current scene stays as it was. Format: docs/scene-format.md.",
+             .handler = Load});
+  table.Add({.name = "set joints",
+             .args = {{.name = "Q", .kind = ArgKind::kNumber, .repeated = true},
+                      {.name = "UNIT", .kind = ArgKind::kChoice, .optional = true, .choices = {"deg", "rad"}}},
+             .summary = "set every joint position (rad, m for prismatic joints)",
+             .help = "One value per movable joint, in the order of 'show joints'. With 'deg' the values of\n"
+                     "revolute and continuous joints are in degrees; prismatic joints stay in metres.\n"
+                     "A value outside its joint's limits is an error and nothing changes.",
+             .handler = SetJoints});
+  table.Add({.name = "set joint",
+             .args = {{.name = "NAME", .kind = ArgKind::kJoint},
+                      {.name = "VALUE", .kind = ArgKind::kNumber},
+                      {.name = "UNIT", .kind = ArgKind::kChoice, .optional = true, .choices = {"deg", "rad"}}},
+             .summary = "set one joint position (rad, or deg with 'deg'; m for prismatic)",
+             .help = "A value outside the joint's limits is an error and nothing changes.",
+             .handler = SetJoint});
+  struct Body {
+    const char* name;
+    void (SceneState::*set)(const Eigen::Isometry3d&);
+    const char* frame;
+  };
+  for (const Body body : {Body{"ring", &SceneState::SetRingPose, "the ring's centre, z along its axis"},
+                          Body{"peg", &SceneState::SetPegPose, "the peg cylinder's centre, z along its axis"},
+                          Body{"platform", &SceneState::SetPlatformPose, "the platform box's centre"}}) {
+    table.Add({.name = std::string("set ") + body.name + " pose",
+               .args = PoseArgs(),
+               .summary = std::string("place the ") + body.name + " (world frame; m, rad or deg)",
+               .help = std::string("Sets the pose of ") + body.frame +
+                       " in the world frame: X Y Z in m, then\n"
+                       "optionally roll, pitch, yaw about the fixed x, y, z axes (rad, or deg with 'deg').",
+               .handler = [set = body.set](CommandContext& c) {
+                 (c.session.RequireScene().*set)(PoseFromArgs(c.args));
+               }});
+  }
+}
+
+}  // namespace ringtoss::shell

@@ -1,0 +1,146 @@
+#include "shell/repl.h"
+
+#include <histedit.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include "shell/completion.h"
+#include "shell/script_runner.h"
+
+namespace ringtoss::shell {
+namespace {
+
+constexpr const char* kPrompt = "ringtoss> ";
+
+// Runs one line at the prompt; an error prints and leaves the state unchanged.
+void RunPromptLine(Session& session, const std::string& line) {
+  try {
+    ExecuteLine(session, line);
+  } catch (const ScriptError& e) {
+    session.out.flush();
+    std::cerr << e.what() << "\n";
+  } catch (const std::exception& e) {
+    session.out.flush();
+    std::cerr << "error: " << e.what() << "\n";
+  }
+  session.out.flush();
+}
+
+const char* Prompt(EditLine*) { return kPrompt; }
+
+Session* SessionOf(EditLine* el) {
+  void* data = nullptr;
+  el_get(el, EL_CLIENTDATA, &data);
+  return static_cast<Session*>(data);
+}
+
+unsigned char CompleteCommand(EditLine* el, int) {
+  Session* session = SessionOf(el);
+  const LineInfo* info = el_line(el);
+  const std::string before(info->buffer, info->cursor);
+  const Completion completion = Complete(*session, before);
+  if (completion.candidates.empty()) return CC_ERROR;
+  const std::string prefix = CommonPrefix(completion.candidates);
+  if (completion.candidates.size() == 1) {
+    std::string insert = prefix.substr(completion.partial.size());
+    if (prefix.empty() || prefix.back() != '/') insert += ' ';
+    el_insertstr(el, insert.c_str());
+    return CC_REDISPLAY;
+  }
+  if (prefix.size() > completion.partial.size()) {
+    el_insertstr(el, prefix.substr(completion.partial.size()).c_str());
+    return CC_REDISPLAY;
+  }
+  std::fputc('\n', stdout);
+  for (const std::string& candidate : completion.candidates) std::fprintf(stdout, "%s  ", candidate.c_str());
+  std::fputc('\n', stdout);
+  return CC_REDISPLAY;
+}
+
+// Ctrl-C at the prompt abandons the line instead of ending the shell.
+void OnInterrupt(int) {}
+
+int RunEditLine(Session& session) {
+  struct sigaction action = {};
+  action.sa_handler = OnInterrupt;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);  // no SA_RESTART: el_gets returns on Ctrl-C
+
+  EditLine* el = el_init("ringtoss", stdin, stdout, stderr);
+  History* hist = history_init();
+  HistEvent event;
+  history(hist, &event, H_SETSIZE, 1000);
+  history(hist, &event, H_SETUNIQUE, 1);
+  const std::filesystem::path history_path = HistoryPath();
+  if (!history_path.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(history_path.parent_path(), ec);
+    history(hist, &event, H_LOAD, history_path.c_str());
+  }
+  el_set(el, EL_CLIENTDATA, &session);
+  el_set(el, EL_PROMPT, Prompt);
+  el_set(el, EL_EDITOR, "emacs");
+  el_set(el, EL_HIST, history, hist);
+  el_set(el, EL_ADDFN, "ringtoss-complete", "complete a command, name or path", CompleteCommand);
+  el_set(el, EL_BIND, "^I", "ringtoss-complete", nullptr);
+  el_source(el, nullptr);  // the user's ~/.editrc
+
+  std::cout << "ringtoss " << RINGTOSS_VERSION << " — type 'help' for commands, 'quit' or Ctrl-D to leave\n";
+  while (!session.quit_requested) {
+    int count = 0;
+    const char* raw = el_gets(el, &count);
+    if (!raw) {
+      if (count == -1 && errno == EINTR) {
+        std::cout << "\n";
+        continue;
+      }
+      std::cout << "\n";
+      break;
+    }
+    std::string line(raw);
+    while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    history(hist, &event, H_ENTER, line.c_str());
+    if (!history_path.empty()) history(hist, &event, H_SAVE, history_path.c_str());
+    RunPromptLine(session, line);
+  }
+  history_end(hist);
+  el_end(el);
+  return 0;
+}
+
+}  // namespace
+
+std::filesystem::path HistoryPath() {
+  if (const char* explicit_path = std::getenv("RINGTOSS_HISTORY"); explicit_path && *explicit_path) {
+    return explicit_path;
+  }
+  if (const char* state = std::getenv("XDG_STATE_HOME"); state && *state) {
+    return std::filesystem::path(state) / "ringtoss" / "history";
+  }
+  if (const char* home = std::getenv("HOME"); home && *home) {
+    return std::filesystem::path(home) / ".local" / "state" / "ringtoss" / "history";
+  }
+  return {};
+}
+
+int RunRepl(Session& session, bool terminal, std::istream& in) {
+  session.interactive = true;
+  if (terminal) return RunEditLine(session);
+  std::string line;
+  while (!session.quit_requested) {
+    std::cout << kPrompt << std::flush;
+    if (!std::getline(in, line)) {
+      std::cout << "\n";
+      break;
+    }
+    RunPromptLine(session, line);
+  }
+  return 0;
+}
+
+}  // namespace ringtoss::shell
