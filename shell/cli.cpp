@@ -159,7 +159,7 @@ int RunMain(int argc, const char* const* argv, bool terminal, std::istream& in, 
     if (session.quit_requested) return 0;
     const bool read_stdin = options.steps.empty() || options.interactive;
     if (!read_stdin) return 0;
-    if (options.interactive || (terminal && !options.batch)) return RunRepl(session, terminal, in);
+    if (options.interactive || (terminal && !options.batch)) return RunRepl(session, terminal, in, err);
     RunStream(session, in, "<stdin>");
     out.flush();
     return 0;

@@ -254,13 +254,14 @@ Args CommandTable::Bind(const Command& command, const std::vector<std::string>& 
       throw InputError("option " + name + " needs a value (" +
                        (option->choices.empty() ? option->value_name : JoinChoices(option->choices)) + ")");
     }
-    Check(name, option->kind, option->choices, value);
+    Check(name, option->choices.empty() ? option->kind : ArgKind::kChoice, option->choices, value);
     args.values_[name] = {value};
     if (option->kind == ArgKind::kNumber) args.numbers_[name] = {*ParseNumber(value)};
   }
 
   const std::string usage = " (usage: " + command.Usage() + ")";
   std::size_t next = 0;
+  const ArgSpec* skipped = nullptr;  // the last optional argument passed over
   for (const ArgSpec& spec : command.args) {
     if (spec.repeated) {
       // Takes every remaining word; when more arguments follow, only the words it accepts.
@@ -286,13 +287,22 @@ Args CommandTable::Bind(const Command& command, const std::vector<std::string>& 
       continue;
     }
     const std::string& word = positional[next];
-    if (spec.optional && !Accepts(spec.kind, spec.choices, word)) continue;
+    if (spec.optional && !Accepts(spec.kind, spec.choices, word)) {
+      skipped = &spec;
+      continue;
+    }
     Check(spec.name, spec.kind, spec.choices, word);
     args.values_[spec.name] = {word};
     if (spec.kind == ArgKind::kNumber) args.numbers_[spec.name] = {*ParseNumber(word)};
     ++next;
   }
-  if (next < positional.size()) throw InputError("unexpected argument " + Quote(positional[next]) + usage);
+  if (next < positional.size()) {
+    // A word that fits nothing: most likely a misspelt optional word ("grad" for deg|rad).
+    if (skipped && skipped->kind == ArgKind::kChoice && next + 1 == positional.size() && !ParseNumber(positional[next])) {
+      Check(skipped->name, skipped->kind, skipped->choices, positional[next]);
+    }
+    throw InputError("unexpected argument " + Quote(positional[next]) + usage);
+  }
 
   // Optional groups: all or none.
   for (const ArgSpec& spec : command.args) {

@@ -4,7 +4,6 @@
 
 #include "core/errors.h"
 #include "core/kinematics/kinematics.h"
-#include "core/math/pose.h"
 #include "shell/commands.h"
 #include "shell/format.h"
 #include "shell/session.h"
@@ -26,8 +25,9 @@ void Fk(CommandContext& c) {
   const RobotModel& robot = state.robot();
   const int link = FrameIndex(state, c.args);
   const Eigen::Isometry3d X_WF = ComputeLinkPose(robot, state.q(), link, state.scene().robot.X_WBase);
-  const Eigen::Vector3d rpy = RpyFromRotation(X_WF.rotation());
-  const Eigen::Quaterniond quat(X_WF.rotation());
+  const Eigen::Vector3d rpy = PrintableRpy(X_WF.rotation());
+  Eigen::Quaterniond quat(X_WF.rotation());
+  if (quat.w() < 0) quat.coeffs() *= -1.0;  // one of the two equal quaternions: w >= 0
   std::ostream& out = c.session.out;
   out << "frame: " << robot.links()[link].name << "\n"
       << "xyz_m: " << FixedList(Eigen::Vector3d(X_WF.translation())) << "\n"

@@ -39,9 +39,17 @@ std::string Pad(const std::string& text, std::size_t width, bool left_align) {
   return left_align ? text + fill : fill + text;
 }
 
+Eigen::Vector3d PrintableRpy(const Eigen::Matrix3d& R) {
+  Eigen::Vector3d rpy = RpyFromRotation(R);
+  for (int i : {0, 2}) {  // roll and yaw live in [-pi, pi]; pitch never reaches ±pi
+    if (rpy(i) < -std::numbers::pi + 1e-9) rpy(i) += 2 * std::numbers::pi;
+  }
+  return rpy;
+}
+
 std::string PoseText(const Eigen::Isometry3d& X) {
   return "xyz_m " + FixedList(Eigen::Vector3d(X.translation())) + " rpy_rad " +
-         FixedList(RpyFromRotation(X.rotation()));
+         FixedList(PrintableRpy(X.rotation()));
 }
 
 double RadToDeg(double rad) { return rad * 180.0 / std::numbers::pi; }

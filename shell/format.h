@@ -17,6 +17,10 @@ std::string Fixed(double value, int decimals = kDecimals);
 std::string FixedList(const Eigen::VectorXd& values, int decimals = kDecimals);
 std::string FixedList(const Eigen::Vector3d& values, int decimals = kDecimals);
 
+// Roll-pitch-yaw of a rotation for printing: an angle that would print as -pi prints as +pi
+// (the same rotation), so rounding noise in the sign cannot change the output.
+Eigen::Vector3d PrintableRpy(const Eigen::Matrix3d& R);
+
 // "xyz_m X Y Z rpy_rad R P Y": a pose on one line.
 std::string PoseText(const Eigen::Isometry3d& X);
 

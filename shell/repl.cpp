@@ -5,7 +5,8 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <iostream>
+#include <ostream>
+#include <cerrno>
 #include <string>
 
 #include "shell/completion.h"
@@ -17,15 +18,15 @@ namespace {
 constexpr const char* kPrompt = "ringtoss> ";
 
 // Runs one line at the prompt; an error prints and leaves the state unchanged.
-void RunPromptLine(Session& session, const std::string& line) {
+void RunPromptLine(Session& session, const std::string& line, std::ostream& err) {
   try {
     ExecuteLine(session, line);
   } catch (const ScriptError& e) {
     session.out.flush();
-    std::cerr << e.what() << "\n";
+    err << e.what() << "\n";
   } catch (const std::exception& e) {
     session.out.flush();
-    std::cerr << "error: " << e.what() << "\n";
+    err << "error: " << e.what() << "\n";
   }
   session.out.flush();
 }
@@ -64,7 +65,7 @@ unsigned char CompleteCommand(EditLine* el, int) {
 // Ctrl-C at the prompt abandons the line instead of ending the shell.
 void OnInterrupt(int) {}
 
-int RunEditLine(Session& session) {
+int RunEditLine(Session& session, std::ostream& err) {
   struct sigaction action = {};
   action.sa_handler = OnInterrupt;
   sigemptyset(&action.sa_mask);
@@ -89,16 +90,17 @@ int RunEditLine(Session& session) {
   el_set(el, EL_BIND, "^I", "ringtoss-complete", nullptr);
   el_source(el, nullptr);  // the user's ~/.editrc
 
-  std::cout << "ringtoss " << RINGTOSS_VERSION << " — type 'help' for commands, 'quit' or Ctrl-D to leave\n";
+  session.out << "ringtoss " << RINGTOSS_VERSION << " — type 'help' for commands, 'quit' or Ctrl-D to leave\n"
+              << std::flush;
   while (!session.quit_requested) {
     int count = 0;
     const char* raw = el_gets(el, &count);
     if (!raw) {
       if (count == -1 && errno == EINTR) {
-        std::cout << "\n";
+        session.out << "\n" << std::flush;
         continue;
       }
-      std::cout << "\n";
+      session.out << "\n" << std::flush;
       break;
     }
     std::string line(raw);
@@ -106,7 +108,7 @@ int RunEditLine(Session& session) {
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     history(hist, &event, H_ENTER, line.c_str());
     if (!history_path.empty()) history(hist, &event, H_SAVE, history_path.c_str());
-    RunPromptLine(session, line);
+    RunPromptLine(session, line, err);
   }
   history_end(hist);
   el_end(el);
@@ -128,17 +130,17 @@ std::filesystem::path HistoryPath() {
   return {};
 }
 
-int RunRepl(Session& session, bool terminal, std::istream& in) {
+int RunRepl(Session& session, bool terminal, std::istream& in, std::ostream& err) {
   session.interactive = true;
-  if (terminal) return RunEditLine(session);
+  if (terminal) return RunEditLine(session, err);
   std::string line;
   while (!session.quit_requested) {
-    std::cout << kPrompt << std::flush;
+    session.out << kPrompt << std::flush;
     if (!std::getline(in, line)) {
-      std::cout << "\n";
+      session.out << "\n";
       break;
     }
-    RunPromptLine(session, line);
+    RunPromptLine(session, line, err);
   }
   return 0;
 }

@@ -13,8 +13,9 @@ namespace ringtoss::shell {
 // else ~/.local/state/ringtoss/history. Empty when none can be formed.
 std::filesystem::path HistoryPath();
 
-// Reads commands until quit or end of input; errors print and the loop goes on.
-// Returns the exit status (0).
-int RunRepl(Session& session, bool terminal, std::istream& in);
+// Reads commands until quit or end of input; errors print on `err` and the loop goes on.
+// On a terminal it reads and writes the process's own stdin/stdout (libedit); otherwise `in`
+// and session.out. Returns the exit status (0).
+int RunRepl(Session& session, bool terminal, std::istream& in, std::ostream& err);
 
 }  // namespace ringtoss::shell

@@ -1,6 +1,5 @@
 #include "core/math/pose.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace ringtoss {
@@ -17,19 +16,13 @@ Matrix3d RotationFromRpy(const Vector3d& rpy_rad) {
 }
 
 Vector3d RpyFromRotation(const Matrix3d& R) {
-  // R = Rz(y) Ry(p) Rx(r): R(2,0) = -sin(p).
-  const double sin_pitch = std::clamp(-R(2, 0), -1.0, 1.0);
-  const double pitch = std::asin(sin_pitch);
-  double roll = 0.0;
-  double yaw = 0.0;
-  if (std::abs(sin_pitch) < 1.0 - 1e-12) {
-    roll = std::atan2(R(2, 1), R(2, 2));
-    yaw = std::atan2(R(1, 0), R(0, 0));
-  } else {
-    // Gimbal lock: only roll ∓ yaw is defined; put it all in yaw.
-    yaw = std::atan2(-R(0, 1), R(1, 1));
-  }
-  return {roll, pitch, yaw};
+  // R = Rz(y) Ry(p) Rx(r): R(2,0) = -sin(p), hypot(R(0,0), R(1,0)) = cos(p) >= 0.
+  // atan2 rather than asin: asin loses half the digits near pitch = ±pi/2.
+  const double cos_pitch = std::hypot(R(0, 0), R(1, 0));
+  const double pitch = std::atan2(-R(2, 0), cos_pitch);
+  if (cos_pitch > 1e-12) return {std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0))};
+  // Gimbal lock: only roll ∓ yaw is defined; put it all in yaw.
+  return {0.0, pitch, std::atan2(-R(0, 1), R(1, 1))};
 }
 
 Isometry3d MakePose(const Vector3d& p, const Vector3d& rpy_rad) {

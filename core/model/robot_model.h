@@ -6,6 +6,8 @@
 // Positions q: one entry per movable joint (revolute, continuous, prismatic), in tree
 // order (depth-first from the root link; sibling joints in the order urdfdom lists a
 // link's child joints). Units: m, rad, kg, N, N·m.
+// links() and joints() follow the same tree order (root link first; a joint's parent link
+// always comes before its child link), which kinematics relies on.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

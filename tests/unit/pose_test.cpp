@@ -45,7 +45,7 @@ TEST(PoseTest, MakePoseAndFiniteCheck) {
   const Isometry3d X = MakePose(Vector3d(1, 2, 3), Vector3d(0, 0, kPi));
   EXPECT_TRUE((X * Vector3d::UnitX()).isApprox(Vector3d(0, 2, 3), 1e-15));
   EXPECT_TRUE(IsFinite(X));
-  EXPECT_FALSE(IsFinite(MakePose(Vector3d(NAN, 0, 0), Vector3d::Zero())));
+  EXPECT_FALSE(IsFinite(MakePose(Vector3d(NAN, 0, 0), Vector3d(0, 0, 0))));
 }
 
 }  // namespace

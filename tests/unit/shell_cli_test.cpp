@@ -13,13 +13,13 @@ namespace {
 
 const std::string kScene = std::string(RINGTOSS_SOURCE_DIR) + "/scenes/ring_toss.yaml";
 
-struct Run {
+struct ShellRun {
   int status;
   std::string out;
   std::string err;
 };
 
-Run RunShell(std::vector<std::string> args, const std::string& input = "", bool terminal = false) {
+ShellRun RunShell(std::vector<std::string> args, const std::string& input = "", bool terminal = false) {
   args.insert(args.begin(), "ringtoss");
   std::vector<const char*> argv;
   for (const auto& arg : args) argv.push_back(arg.c_str());
@@ -32,7 +32,7 @@ Run RunShell(std::vector<std::string> args, const std::string& input = "", bool 
 
 TEST(CliTest, VersionAndHelp) {
   EXPECT_EQ(RunShell({"--version"}).out, std::string("ringtoss ") + RINGTOSS_VERSION + "\n");
-  const Run help = RunShell({"--help"});
+  const ShellRun help = RunShell({"--help"});
   EXPECT_EQ(help.status, 0);
   EXPECT_NE(help.out.find("usage: ringtoss [SCENE.yaml]"), std::string::npos);
 }
@@ -46,28 +46,28 @@ TEST(CliTest, BadCommandLinesExitOne) {
 }
 
 TEST(CliTest, CommandsRunInOrderAndTheFirstErrorStops) {
-  const Run run = RunShell({"-c", "echo one", "-c", "fk nowhere", "-c", "echo three"});
+  const ShellRun run = RunShell({"-c", "echo one", "-c", "fk nowhere", "-c", "echo three"});
   EXPECT_EQ(run.status, 1);
   EXPECT_EQ(run.out, "one\n");
   EXPECT_EQ(run.err, "-c:2: error: fk: no scene loaded (use 'load SCENE.yaml')\n");
 }
 
 TEST(CliTest, StdinIsABatchScriptWhenNotATerminal) {
-  const Run run = RunShell({}, "echo a\n\n# comment\nbogus\necho never\n");
+  const ShellRun run = RunShell({}, "echo a\n\n# comment\nbogus\necho never\n");
   EXPECT_EQ(run.status, 1);
   EXPECT_EQ(run.out, "a\n");
   EXPECT_EQ(run.err, "<stdin>:4: error: unknown command 'bogus' (type 'help' for the list)\n");
 }
 
 TEST(CliTest, InteractiveModeReportsErrorsAndGoesOn) {
-  const Run run = RunShell({"--interactive"}, "bogus\necho after\nquit\necho never\n");
+  const ShellRun run = RunShell({"--interactive"}, "bogus\necho after\nquit\necho never\n");
   EXPECT_EQ(run.status, 0);
   EXPECT_EQ(run.out, "ringtoss> ringtoss> after\nringtoss> ");
   EXPECT_EQ(run.err, "error: unknown command 'bogus' (type 'help' for the list)\n");
 }
 
 TEST(CliTest, AMissingSceneFileIsOneLocatedError) {
-  const Run run = RunShell({"no/such/scene.yaml", "-c", "quit"});
+  const ShellRun run = RunShell({"no/such/scene.yaml", "-c", "quit"});
   EXPECT_EQ(run.status, 1);
   EXPECT_EQ(run.out, "");
   EXPECT_EQ(run.err.rfind("no/such/scene.yaml: error: ", 0), 0u) << run.err;
@@ -75,7 +75,7 @@ TEST(CliTest, AMissingSceneFileIsOneLocatedError) {
 }
 
 TEST(CliTest, ASceneLoadsAndFkPrintsTheFlange) {
-  const Run run = RunShell({kScene, "-c", "set joints 0 0 0 0 0 0 0 0 0", "-c", "fk iiwa_link_7"});
+  const ShellRun run = RunShell({kScene, "-c", "set joints 0 0 0 0 0 0 0 0 0", "-c", "fk iiwa_link_7"});
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.out.find("frame: iiwa_link_7\nxyz_m: 0.000000 0.000000 1.261000\n"), std::string::npos) << run.out;
 }

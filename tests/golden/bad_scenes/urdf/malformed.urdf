@@ -1,0 +1,12 @@
+<?xml version="1.0"?>
+<!-- Malformed XML: the <link> element on line 5 is never closed. -->
+<robot name="malformed">
+  <link name="base"/>
+  <link name="arm">
+  <joint name="j1" type="revolute">
+    <parent link="base"/>
+    <child link="arm"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" velocity="1" effort="1"/>
+  </joint>
+</robot>
