@@ -17,6 +17,11 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(RINGTOSS_WERROR)
   add_compile_options(-Werror)
 endif()
+if(RINGTOSS_FUZZ)
+  # Coverage instrumentation and sanitizers for every library the fuzz targets reach.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Every dependency is a Debian package; scripts/setup.sh installs them.
 find_package(PkgConfig REQUIRED)

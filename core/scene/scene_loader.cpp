@@ -6,6 +6,7 @@
 #include "core/scene/scene_loader.h"
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -506,23 +507,57 @@ class SceneParser {
   fs::path base_dir_;
 };
 
+// Counts the documents in the text without building nodes. yaml-cpp 0.7's LoadAll never returns
+// on some malformed input (a lone ',' at the top level: the parser reports the same empty
+// document again and again without consuming it), so the loader counts documents itself and
+// treats a document that consumed nothing as a syntax error.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+  }
+  void OnMapEnd() override {}
+};
+
 LoadedScene SceneParser::Parse(std::string_view text) {
-  std::vector<YAML::Node> documents;
+  const std::string yaml(text);
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(std::string(text));
+    std::istringstream stream(yaml);
+    YAML::Parser parser(stream);
+    DocumentCounter counter;
+    // Two documents are enough to know the file is wrong; a third detects a stalled parser.
+    for (int i = 0; i < 3 && parser.HandleNextDocument(counter); ++i) {
+      const auto& starts = counter.starts;
+      if (starts.size() >= 2 && starts[starts.size() - 1].pos == starts[starts.size() - 2].pos) {
+        const YAML::Mark& at = starts.back();
+        Fail(at.line < 0 ? 1 : at.line + 1, "YAML syntax error: unexpected text at column " +
+                                                 std::to_string(at.column + 1) + " (not a key, value or list item)");
+      }
+    }
+    if (counter.starts.size() > 1) {
+      const YAML::Mark& second = counter.starts[1];
+      Fail(second.line < 0 ? 1 : second.line + 1, "the scene file must hold one YAML document, found " +
+                                                      std::string(counter.starts.size() > 2 ? "3 or more" : "2"));
+    }
+    document = YAML::Load(yaml);
   } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own message for it is "bad file"
     Fail(e.mark.is_null() || e.mark.line < 0 ? 1 : e.mark.line + 1, "YAML syntax error: nesting too deep");
   } catch (const YAML::ParserException& e) {
     Fail(e.mark.is_null() || e.mark.line < 0 ? 1 : e.mark.line + 1, "YAML syntax error: " + e.msg);
   }
-  if (documents.empty() || documents[0].IsNull()) {
+  if (!document.IsDefined() || document.IsNull()) {
     Fail(1, "the scene file is empty; it must be a map with keys " + Join(kTopKeys));
   }
-  if (documents.size() > 1) {
-    Fail(LineOf(documents[1], 1), "the scene file must hold one YAML document, found " +
-                                      std::to_string(documents.size()));
-  }
-  const YAML::Node& root = documents[0];
+  const YAML::Node& root = document;
   if (!root.IsMap()) {
     Fail(LineOf(root, 1), "the scene must be a map with keys " + Join(kTopKeys) + ", got " + Describe(root));
   }

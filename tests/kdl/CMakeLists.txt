@@ -14,3 +14,11 @@ target_link_libraries(kdl_crosscheck_test
   PRIVATE ringtoss_core ${RINGTOSS_KDL_PARSER_LIBRARY} PkgConfig::OROCOS_KDL GTest::gtest_main)
 target_compile_definitions(kdl_crosscheck_test PRIVATE RINGTOSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(kdl_crosscheck_test DISCOVERY_TIMEOUT 60)
+
+# Inverse dynamics and mass matrix against KDL's RNE solvers and ChainDynParam.
+add_executable(inverse_dynamics_kdl_test inverse_dynamics_kdl_test.cpp)
+target_include_directories(inverse_dynamics_kdl_test SYSTEM PRIVATE ${RINGTOSS_KDL_PARSER_INCLUDE_DIR})
+target_link_libraries(inverse_dynamics_kdl_test
+  PRIVATE ringtoss_core ${RINGTOSS_KDL_PARSER_LIBRARY} PkgConfig::OROCOS_KDL GTest::gtest_main)
+target_compile_definitions(inverse_dynamics_kdl_test PRIVATE RINGTOSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(inverse_dynamics_kdl_test DISCOVERY_TIMEOUT 60)

@@ -300,7 +300,11 @@ TEST(SceneLoaderErrorTest, Yaml) {
   ExpectError("# nothing but a comment\n", 1, {"the scene file is empty"});
   ExpectError("\n\n- robot\n- ring\n", 3, {"the scene must be a map", "got a list"});
   ExpectError("just words\n", 1, {"the scene must be a map", "got \"just words\""});
-  ExpectError(kMinimal + "---\ntime_step: 0.01\n", 19, {"one YAML document, found 2"});
+  // The second document is reported at its "---" marker.
+  ExpectError(kMinimal + "---\ntime_step: 0.01\n", 18, {"one YAML document, found 2"});
+  // yaml-cpp 0.7's LoadAll never returns on a lone ',': the loader must not hang.
+  ExpectError(",\n", 1, {"YAML syntax error: unexpected text"});
+  ExpectError(kMinimal + ",\n", 18, {"YAML syntax error"});  // yaml-cpp marks the end of the map
   ExpectError("ring: " + std::string(5000, '[') + "\n", 2, {"YAML syntax error: nesting too deep"});
 }
 

@@ -1,0 +1,20 @@
+# expect: robot.acceleration_limits must be a map, got a list
+# One mistake: a list where a joint map belongs.
+robot:
+  urdf: models/iiwa14_wsg50.urdf
+  acceleration_limits: [8.57, 8.57]
+ring:
+  major_radius: 0.10
+  minor_radius: 0.03
+  mass: 0.001
+  pose:
+    xyz: [0.6, 0, 0.43]
+platform:
+  size: [0.3, 0.08, 0.4]
+  pose:
+    xyz: [0.6, 0, 0.2]
+peg:
+  radius: 0.02
+  length: 0.25
+  pose:
+    xyz: [0, 0.76, 0.125]

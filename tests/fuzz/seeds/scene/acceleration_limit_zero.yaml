@@ -1,0 +1,21 @@
+# expect: robot.acceleration_limits.iiwa_joint_1 must be > 0, got 0
+# One mistake: a zero acceleration limit.
+robot:
+  urdf: models/iiwa14_wsg50.urdf
+  acceleration_limits:
+    iiwa_joint_1: 0
+ring:
+  major_radius: 0.10
+  minor_radius: 0.03
+  mass: 0.001
+  pose:
+    xyz: [0.6, 0, 0.43]
+platform:
+  size: [0.3, 0.08, 0.4]
+  pose:
+    xyz: [0.6, 0, 0.2]
+peg:
+  radius: 0.02
+  length: 0.25
+  pose:
+    xyz: [0, 0.76, 0.125]

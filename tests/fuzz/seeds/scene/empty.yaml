@@ -1,0 +1,2 @@
+# expect: the scene file is empty
+# One mistake: no keys at all.

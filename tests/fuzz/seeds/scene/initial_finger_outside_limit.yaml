@@ -1,0 +1,21 @@
+# expect: robot.initial_positions.wsg_finger_left_joint = 0.06 m is outside its limits [0.000000, 0.055000] m
+# One mistake: a finger opened too far.
+robot:
+  urdf: models/iiwa14_wsg50.urdf
+  initial_positions:
+    wsg_finger_left_joint: 0.06
+ring:
+  major_radius: 0.10
+  minor_radius: 0.03
+  mass: 0.001
+  pose:
+    xyz: [0.6, 0, 0.43]
+platform:
+  size: [0.3, 0.08, 0.4]
+  pose:
+    xyz: [0.6, 0, 0.2]
+peg:
+  radius: 0.02
+  length: 0.25
+  pose:
+    xyz: [0, 0.76, 0.125]

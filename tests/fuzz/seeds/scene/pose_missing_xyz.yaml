@@ -1,0 +1,19 @@
+# expect: platform.pose.xyz is required but missing from platform.pose
+# One mistake: a pose without xyz.
+robot:
+  urdf: models/iiwa14_wsg50.urdf
+ring:
+  major_radius: 0.10
+  minor_radius: 0.03
+  mass: 0.001
+  pose:
+    xyz: [0.6, 0, 0.43]
+platform:
+  size: [0.3, 0.08, 0.4]
+  pose:
+    rpy_deg: [0, 0, 90]
+peg:
+  radius: 0.02
+  length: 0.25
+  pose:
+    xyz: [0, 0.76, 0.125]

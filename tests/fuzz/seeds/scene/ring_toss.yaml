@@ -1,0 +1,125 @@
+# ringtoss default scene: the iiwa 14 + WSG 50 picks a ring off a platform and throws it over a peg.
+#
+# Scene file format (full reference: docs/scene-format.md)
+# -------------------------------------------------------
+# World frame W: z up, metres. Key names are plain; each key has one fixed SI unit, given below.
+# Only the *_deg keys take degrees. Unknown keys, duplicate keys, wrong types, NaN/.inf and
+# out-of-range values are errors ("FILE:LINE: KEYPATH message"). (req) = required.
+#
+#   robot: (req)
+#     urdf: (req)            robot description, path relative to this file
+#     base:                  pose of the URDF root link in W            default: identity
+#     initial_positions:     {joint: value} rad (revolute), m (prismatic); unlisted joints 0
+#     initial_positions_deg: same, revolute joints in deg (prismatic still in m);
+#                            give at most one of the two maps
+#     acceleration_limits:   {joint: value} rad/s² or m/s², > 0         default: unlimited
+#     gripper_force_limit:   N, > 0                                     default: 40
+#     tool_frame:            link used by fk/jacobian/ik                default: the URDF's last link
+#   ring: (req)              a torus; frame at its centre, z along its axis
+#     major_radius: (req)    m, > 0: ring axis to tube centre
+#     minor_radius: (req)    m, > 0, < major_radius: tube radius
+#     mass: (req)            kg, > 0
+#     friction:              sliding coefficient, >= 0                  default: 1
+#     spinning_friction:     m, >= 0 (torsional, Bullet's convention)   default: 0
+#     rolling_friction:      m, >= 0                                    default: 0
+#     profile:               round | flat | dented                      default: round
+#     pose: (req)            pose of the ring frame in W
+#   platform: (req)          a static box; frame at its centre
+#     size: (req)            [x, y, z] m, each > 0 (full extents)
+#     friction:              >= 0                                       default: 1
+#     pose: (req)
+#   peg: (req)               a static cylinder; frame at its centre, z along its axis
+#     radius: (req)          m, > 0
+#     length: (req)          m, > 0
+#     friction:              >= 0                                       default: 1
+#     pose: (req)
+#   ground:                  the plane z = height
+#     enabled:               true | false                               default: true
+#     height:                m                                          default: 0
+#     friction:              >= 0                                       default: 1
+#   gravity:                 [x, y, z] m/s²                             default: [0, 0, -9.81]
+#   time_step:               s, > 0 and <= 0.1                          default: 0.001
+#
+#   A pose is {xyz: [x, y, z] (req, m), and at most one of rpy: [r, p, y] (rad) or
+#   rpy_deg: [r, p, y] (deg)}; rpy is URDF's roll-pitch-yaw about fixed x, y, z; default 0.
+#
+# Placement (robot base at the origin, facing +x)
+# -----------------------------------------------
+# The throw is a circle swept by joint 1 (velocity limit 1.4835 rad/s) with the ring held flat,
+# fingers pinching the tube top and bottom, released level (zero vertical velocity):
+#   release: ring centre at radius 0.70 m from the base axis, 1.00 m up (reachable with the
+#            gripper level and pointing out, joints clear of their limits);
+#   flight:  to the peg top at z 0.25 m: dz = 0.75 m, T = sqrt(2 dz / g) = 0.391 s;
+#   peg:     0.76 m from the base axis, so the ring travels sqrt(0.76² - 0.70²) = 0.296 m along the
+#            tangent: v = 0.296 / 0.391 = 0.757 m/s, joint 1 at 0.757 / 0.70 = 1.08 rad/s
+#            (73 % of its limit); the ring centre is released at azimuth
+#            90° - atan(0.296 / 0.70) = 67°, moving counter-clockwise.
+# The peg (radius 0.02 m) stands on the ground at +y; the ring's hole radius is 0.10 - 0.03 =
+# 0.07 m. The platform is a narrow beam (0.3 x 0.08 m, top at 0.40 m) at 0.6 m in front: the ring
+# lies flat on it with its centre 0.03 m (its minor radius) above the top, resting on its near and
+# far sides; its left and right sides lie beside the beam (the tube's inner edge 0.03 m clear of the
+# beam's side), so a finger can get under the tube there.
+
+robot:
+  urdf: models/iiwa14_wsg50.urdf
+  base:
+    xyz: [0, 0, 0]
+    rpy_deg: [0, 0, 0]
+  # Elbow bent, gripper pointing down at (0.40, 0, 0.585) m, clear of the platform and the ring.
+  initial_positions_deg:
+    iiwa_joint_1: 0
+    iiwa_joint_2: 0
+    iiwa_joint_3: 0
+    iiwa_joint_4: -90
+    iiwa_joint_5: 0
+    iiwa_joint_6: 90
+    iiwa_joint_7: 0
+    wsg_finger_left_joint: 0.055   # m: fully open
+    wsg_finger_right_joint: 0.055  # m
+  # rad/s² (KUKA iiwa 14, as in Drake's model); fingers m/s² (assumed: the WSG 50 model has none).
+  acceleration_limits:
+    iiwa_joint_1: 8.57
+    iiwa_joint_2: 8.57
+    iiwa_joint_3: 8.74
+    iiwa_joint_4: 11.36
+    iiwa_joint_5: 12.23
+    iiwa_joint_6: 15.72
+    iiwa_joint_7: 15.72
+    wsg_finger_left_joint: 5.0
+    wsg_finger_right_joint: 5.0
+  gripper_force_limit: 40  # N, Drake's default for the WSG 50
+  tool_frame: wsg_grasp_frame
+
+# The study's ring: 0.10 m / 0.03 m torus, 1 g, friction 1.
+ring:
+  major_radius: 0.10
+  minor_radius: 0.03
+  mass: 0.001
+  friction: 1.0
+  spinning_friction: 0.0
+  rolling_friction: 0.0
+  profile: round
+  pose:
+    xyz: [0.6, 0, 0.43]  # platform top 0.40 + minor radius 0.03
+    rpy_deg: [0, 0, 0]
+
+platform:
+  size: [0.3, 0.08, 0.4]
+  friction: 1.0
+  pose:
+    xyz: [0.6, 0, 0.2]  # standing on the ground; top at 0.40 m
+
+peg:
+  radius: 0.02
+  length: 0.25
+  friction: 1.0
+  pose:
+    xyz: [0, 0.76, 0.125]  # standing on the ground; top at 0.25 m
+
+ground:
+  enabled: true
+  height: 0.0
+  friction: 1.0
+
+gravity: [0, 0, -9.81]
+time_step: 0.001

@@ -1,0 +1,67 @@
+# ringtoss scene: ring_toss.yaml with the study's flattened ring (flat top and bottom: a larger
+# finger contact area; it gave the study's best throw). Everything else is as in ring_toss.yaml,
+# which documents the format and the placement.
+
+robot:
+  urdf: models/iiwa14_wsg50.urdf
+  base:
+    xyz: [0, 0, 0]
+    rpy_deg: [0, 0, 0]
+  # Elbow bent, gripper pointing down at (0.40, 0, 0.585) m, clear of the platform and the ring.
+  initial_positions_deg:
+    iiwa_joint_1: 0
+    iiwa_joint_2: 0
+    iiwa_joint_3: 0
+    iiwa_joint_4: -90
+    iiwa_joint_5: 0
+    iiwa_joint_6: 90
+    iiwa_joint_7: 0
+    wsg_finger_left_joint: 0.055   # m: fully open
+    wsg_finger_right_joint: 0.055  # m
+  # rad/s² (KUKA iiwa 14, as in Drake's model); fingers m/s² (assumed: the WSG 50 model has none).
+  acceleration_limits:
+    iiwa_joint_1: 8.57
+    iiwa_joint_2: 8.57
+    iiwa_joint_3: 8.74
+    iiwa_joint_4: 11.36
+    iiwa_joint_5: 12.23
+    iiwa_joint_6: 15.72
+    iiwa_joint_7: 15.72
+    wsg_finger_left_joint: 5.0
+    wsg_finger_right_joint: 5.0
+  gripper_force_limit: 40  # N, Drake's default for the WSG 50
+  tool_frame: wsg_grasp_frame
+
+# The study's ring (0.10 m / 0.03 m, 1 g, friction 1), flat profile.
+ring:
+  major_radius: 0.10
+  minor_radius: 0.03
+  mass: 0.001
+  friction: 1.0
+  spinning_friction: 0.0
+  rolling_friction: 0.0
+  profile: flat
+  pose:
+    xyz: [0.6, 0, 0.43]  # platform top 0.40 + minor radius 0.03
+    rpy_deg: [0, 0, 0]
+
+platform:
+  size: [0.3, 0.08, 0.4]
+  friction: 1.0
+  pose:
+    xyz: [0.6, 0, 0.2]  # standing on the ground; top at 0.40 m
+
+peg:
+  radius: 0.02
+  length: 0.25
+  friction: 1.0
+  pose:
+    xyz: [0, 0.76, 0.125]  # standing on the ground; top at 0.25 m
+
+ground:
+  enabled: true
+  height: 0.0
+  friction: 1.0
+
+gravity: [0, 0, -9.81]
+time_step: 0.001

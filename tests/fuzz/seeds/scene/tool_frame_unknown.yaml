@@ -1,0 +1,20 @@
+# expect: robot.tool_frame is not a link of iiwa14_wsg50 (links: iiwa_link_0,
+# One mistake: a tool frame the robot does not have.
+robot:
+  urdf: models/iiwa14_wsg50.urdf
+  tool_frame: gripper_tip
+ring:
+  major_radius: 0.10
+  minor_radius: 0.03
+  mass: 0.001
+  pose:
+    xyz: [0.6, 0, 0.43]
+platform:
+  size: [0.3, 0.08, 0.4]
+  pose:
+    xyz: [0.6, 0, 0.2]
+peg:
+  radius: 0.02
+  length: 0.25
+  pose:
+    xyz: [0, 0.76, 0.125]
