@@ -1,6 +1,8 @@
 #include "core/scene/scene_state.h"
 
 #include <cmath>
+#include <iomanip>
+#include <numbers>
 #include <sstream>
 
 #include "core/errors.h"
@@ -29,9 +31,17 @@ void CheckPositionLimits(const RobotModel& robot, const Eigen::VectorXd& q) {
     if (q(i) < joint.limits.lower - kLimitTolerance || q(i) > joint.limits.upper + kLimitTolerance) {
       std::ostringstream msg;
       msg.precision(6);
-      msg << std::fixed << "joint " << joint.name << " = " << q(i)
-          << (joint.type == JointType::kPrismatic ? " m" : " rad") << " is outside its limits ["
-          << joint.limits.lower << ", " << joint.limits.upper << "]";
+      msg << std::fixed << "joint " << joint.name << " = " << q(i);
+      if (joint.type == JointType::kPrismatic) {
+        msg << " m is outside its limits [" << joint.limits.lower << ", " << joint.limits.upper << "] m";
+      } else {
+        // Degrees beside radians: users often type degrees.
+        constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+        msg << " rad (" << std::setprecision(2) << q(i) * kDegPerRad << std::setprecision(6)
+            << " deg) is outside its limits [" << joint.limits.lower << ", " << joint.limits.upper << "] rad ("
+            << std::setprecision(2) << joint.limits.lower * kDegPerRad << " to " << joint.limits.upper * kDegPerRad
+            << " deg)";
+      }
       throw LimitError(msg.str());
     }
   }
