@@ -124,6 +124,7 @@ std::vector<double> Args::numbers(std::string_view name) const {
 int Command::name_words() const { return static_cast<int>(SplitWords(name).size()); }
 
 std::string Command::Usage() const {
+  if (!this->usage.empty()) return this->usage;
   std::string usage = name;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const ArgSpec& arg = args[i];

@@ -78,6 +78,8 @@ struct Command {
   std::string summary{};  // one line, for `help`
   std::string help{};     // long help, for `help NAME`
   std::function<void(CommandContext&)> handler{};
+  // Replaces the generated usage where the spec cannot say it (e.g. keyword-value pairs).
+  std::string usage{};
 
   std::string Usage() const;
   int name_words() const;

@@ -8,6 +8,7 @@ CommandTable BuildCommandTable() {
   RegisterSceneCommands(table);
   RegisterShowCommands(table);
   RegisterKinematicsCommands(table);
+  RegisterPhysicsCommands(table);
   return table;
 }
 

@@ -10,5 +10,6 @@ void RegisterBasicCommands(CommandTable& table);       // help, echo, source, qu
 void RegisterSceneCommands(CommandTable& table);       // load, set joint(s), set BODY pose
 void RegisterShowCommands(CommandTable& table);        // show ...
 void RegisterKinematicsCommands(CommandTable& table);  // fk, jacobian
+void RegisterPhysicsCommands(CommandTable& table);     // step, run, reset, state, contacts, grip, follow, ...
 
 }  // namespace ringtoss::shell

@@ -23,6 +23,8 @@ void Load(CommandContext& c) {
   // Build the new state completely before replacing the old one.
   auto loaded = std::make_unique<SceneState>(SceneState::LoadFile(path));
   c.session.scene = std::move(loaded);
+  c.session.world.reset();  // rebuilt from the new scene on first use
+  c.session.friction_overrides.clear();
   const SceneState& scene = *c.session.scene;
   c.session.out << "loaded " << path.string() << ": robot " << scene.robot().name() << " ("
                 << scene.robot().num_positions() << " joint positions), ring "
@@ -45,6 +47,7 @@ void SetJoints(CommandContext& c) {
     q(i) = ToJointUnits(robot.joints()[robot.movable_joints()[i]], values[i], degrees);
   }
   scene.SetPositions(q);
+  if (c.session.world) c.session.world->SetRobotPositions(scene.q());
 }
 
 void SetJoint(CommandContext& c) {
@@ -54,6 +57,7 @@ void SetJoint(CommandContext& c) {
   const bool degrees = c.args.has("UNIT") && c.args.word("UNIT") == "deg";
   if (degrees && !IsAngular(joint)) throw InputError("joint " + joint.name + " is prismatic: its value is in m, not deg");
   scene.SetJointPosition(joint.name, ToJointUnits(joint, c.args.number("VALUE"), degrees));
+  if (c.session.world) c.session.world->SetRobotPositions(scene.q());
 }
 
 Eigen::Isometry3d PoseFromArgs(const Args& args) {
@@ -99,22 +103,30 @@ void RegisterSceneCommands(CommandTable& table) {
              .summary = "set one joint position (rad, or deg with 'deg'; m for prismatic)",
              .help = "A value outside the joint's limits is an error and nothing changes.",
              .handler = SetJoint});
+  // Each sets the scene's pose and, when the physics world exists, teleports the body there too.
   struct Body {
     const char* name;
     void (SceneState::*set)(const Eigen::Isometry3d&);
+    void (PhysicsWorld::*set_live)(const Eigen::Isometry3d&);
     const char* frame;
   };
-  for (const Body body : {Body{"ring", &SceneState::SetRingPose, "the ring's centre, z along its axis"},
-                          Body{"peg", &SceneState::SetPegPose, "the peg cylinder's centre, z along its axis"},
-                          Body{"platform", &SceneState::SetPlatformPose, "the platform box's centre"}}) {
+  for (const Body body : {Body{"ring", &SceneState::SetRingPose, &PhysicsWorld::SetRingPose,
+                               "the ring's centre, z along its axis"},
+                          Body{"peg", &SceneState::SetPegPose, &PhysicsWorld::SetPegPose,
+                               "the peg cylinder's centre, z along its axis"},
+                          Body{"platform", &SceneState::SetPlatformPose, &PhysicsWorld::SetPlatformPose,
+                               "the platform box's centre"}}) {
     table.Add({.name = std::string("set ") + body.name + " pose",
                .args = PoseArgs(),
                .summary = std::string("place the ") + body.name + " (world frame; m, rad or deg)",
                .help = std::string("Sets the pose of ") + body.frame +
                        " in the world frame: X Y Z in m, then\n"
-                       "optionally roll, pitch, yaw about the fixed x, y, z axes (rad, or deg with 'deg').",
-               .handler = [set = body.set](CommandContext& c) {
-                 (c.session.RequireScene().*set)(PoseFromArgs(c.args));
+                       "optionally roll, pitch, yaw about the fixed x, y, z axes (rad, or deg with 'deg').\n"
+                       "A running simulation moves the body there at once (the ring keeps its velocity).",
+               .handler = [set = body.set, set_live = body.set_live](CommandContext& c) {
+                 const Eigen::Isometry3d X_W = PoseFromArgs(c.args);
+                 (c.session.RequireScene().*set)(X_W);
+                 if (c.session.world) ((*c.session.world).*set_live)(X_W);
                }});
   }
 }

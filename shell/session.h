@@ -4,9 +4,12 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "core/physics/physics_world.h"
 #include "core/scene/scene_state.h"
 #include "shell/command_table.h"
 
@@ -18,6 +21,18 @@ struct Session {
   const CommandTable& commands;
   std::ostream& out;
   std::unique_ptr<SceneState> scene;  // null until a scene is loaded
+  // The physics world, built from the scene on first use; `reset` and `load` rebuild it.
+  std::unique_ptr<PhysicsWorld> world;
+  // Settings that outlive a reset (set timestep, set solver ..., set control ...). The time step
+  // comes from the scene unless the user set one.
+  PhysicsSettings physics_settings;
+  bool time_step_overridden = false;
+  // `set friction` values, applied again after every rebuild.
+  struct FrictionOverride {
+    double friction;
+    std::optional<double> spinning_m, rolling_m;
+  };
+  std::map<SceneBody, FrictionOverride> friction_overrides;
   // Relative paths in commands resolve against the folder of the file being run (empty: cwd).
   std::filesystem::path base_dir;
   int source_depth = 0;
@@ -26,6 +41,10 @@ struct Session {
 
   // Throws InputError when no scene is loaded.
   SceneState& RequireScene();
+  // The world, built from the scene if there is none yet. Throws InputError without a scene.
+  PhysicsWorld& RequireWorld();
+  // Rebuilds the world from the scene (time 0, robot at the scene's joint positions).
+  void ResetWorld();
   std::filesystem::path ResolvePath(const std::string& path) const;
 };
 

@@ -103,10 +103,10 @@ TEST(CompletionTest, CompletesCommandsArgumentsAndNames) {
   const CommandTable table = BuildCommandTable();
   std::ostringstream out;
   Session session(table, out);
-  EXPECT_EQ(Complete(session, "").candidates.size(), 9u);  // first words of every command
+  EXPECT_EQ(Complete(session, "").candidates.size(), 17u);  // first words of every command
   EXPECT_EQ(Complete(session, "ja").candidates, (std::vector<std::string>{"jacobian"}));
   EXPECT_EQ(Complete(session, "set j").candidates, (std::vector<std::string>{"joint", "joints"}));
-  EXPECT_EQ(Complete(session, "set ring ").candidates, (std::vector<std::string>{"pose"}));
+  EXPECT_EQ(Complete(session, "set ring ").candidates, (std::vector<std::string>{"pose", "velocity"}));
   EXPECT_EQ(Complete(session, "show ri").candidates, (std::vector<std::string>{"ring"}));
   EXPECT_EQ(Complete(session, "help so").candidates, (std::vector<std::string>{"source"}));
   // Names come from the loaded robot.

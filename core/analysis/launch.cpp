@@ -1,0 +1,50 @@
+#include "core/analysis/launch.h"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/errors.h"
+
+namespace ringtoss {
+
+LaunchReport LaunchRing(PhysicsWorld& world, const Scene& scene, const RingState& start, double timeout_s) {
+  if (!std::isfinite(timeout_s) || timeout_s <= 0 || timeout_s > 3600) {
+    throw InputError("timeout must be > 0 and <= 3600 s, got " + std::to_string(timeout_s));
+  }
+  world.SetRingState(start);  // validates
+  LaunchReport report;
+  report.start = start;
+  const double h = world.settings().time_step_s;
+  const double z_top = PegTopCentre(scene.peg).z();
+  const double t0 = world.time_s();
+  report.predicted_crossing = PredictDescendingCrossing(start.X_WRing.translation(), start.v_WRing,
+                                                        scene.gravity_W, h, z_top, timeout_s);
+
+  std::vector<TrajectorySample> samples{{0.0, start.X_WRing.translation()}};
+  const RestCriteria rest;
+  const long long max_steps = static_cast<long long>(std::ceil(timeout_s / h - 1e-9));
+  const long long hold_steps = static_cast<long long>(std::ceil(rest.hold_s / h - 1e-9));
+  long long slow_steps = 0;
+  for (long long step = 0; step < max_steps; ++step) {
+    world.Step();
+    const RingState ring = world.ring_state();
+    samples.push_back({world.time_s() - t0, ring.X_WRing.translation()});
+    slow_steps = RingIsSlow(ring, rest) ? slow_steps + 1 : 0;
+    if (slow_steps >= hold_steps) {
+      report.rested = true;
+      break;
+    }
+  }
+  report.crossing = FindDescendingCrossing(samples, z_top);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  report.predicted_landing_error_m =
+      report.predicted_crossing ? LandingError(report.predicted_crossing->p_W, scene.peg) : nan;
+  report.landing_error_m = report.crossing ? LandingError(report.crossing->p_W, scene.peg) : nan;
+  report.end_time_s = world.time_s();
+  report.final_state = world.ring_state();
+  report.over_peg = EvaluateRingOverPeg(report.final_state.X_WRing, scene.ring, scene.peg);
+  return report;
+}
+
+}  // namespace ringtoss

@@ -1,0 +1,32 @@
+#pragma once
+// Free-flight validation (the study's §V-A check): the ring is put in a state, free of the
+// gripper, and simulated until it rests. Reports where its centre crossed the peg-top height
+// (measured, and predicted by the integrator's exact discrete flight), the landing error there,
+// and whether it came to rest over the peg (kOverPegDefinition).
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "core/analysis/flight.h"
+#include "core/physics/physics_world.h"
+#include "core/physics/run_until.h"
+
+namespace ringtoss {
+
+struct LaunchReport {
+  RingState start;
+  std::optional<HeightCrossing> predicted_crossing;  // discrete-time flight, no contact
+  std::optional<HeightCrossing> crossing;            // from the simulated trajectory
+  double predicted_landing_error_m = 0.0;            // NaN without a crossing
+  double landing_error_m = 0.0;                      // NaN without a crossing
+  bool rested = false;
+  double end_time_s = 0.0;  // world time at rest (or at the timeout)
+  RingState final_state;
+  PegEncirclement over_peg;
+};
+
+// The ring keeps the orientation of `start.X_WRing`. Crossing times are relative to the launch.
+// Throws InputError for a non-finite start or a bad timeout, SimulationError from the world.
+LaunchReport LaunchRing(PhysicsWorld& world, const Scene& scene, const RingState& start, double timeout_s);
+
+}  // namespace ringtoss

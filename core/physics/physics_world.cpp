@@ -1,0 +1,636 @@
+#include "core/physics/physics_world.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/dynamics/inverse_dynamics.h"
+#include "core/kinematics/kinematics.h"
+#include "core/physics/bullet_convert.h"
+#include "core/physics/ring_shape.h"
+#include "core/physics/robot_multibody.h"
+
+namespace ringtoss {
+namespace {
+
+// Sanity bounds: beyond these the simulation has blown up.
+constexpr double kMaxSpeed_mps = 100.0;
+constexpr double kMaxDistance_m = 1000.0;
+constexpr double kMaxJointSpeed = 50.0;  // rad/s or m/s; Bullet clamps at 100
+// A contact counts as touching within this distance (m).
+constexpr double kTouchDistance_m = 1e-4;
+// Ground: a large static box (cheaper than btStaticPlaneShape, whose infinite AABB meets everything).
+constexpr double kGroundHalfSize_m = 20.0;
+constexpr double kGroundHalfThickness_m = 0.5;
+// Finger position loop (per finger, before the force limit).
+constexpr double kFingerStiffness_N_per_m = 2000.0;
+constexpr double kFingerDamping_Ns_per_m = 40.0;
+// Joint motors: position gain (fraction of the error corrected per step) and velocity gain.
+constexpr double kMotorPositionGain = 0.2;
+constexpr double kMotorVelocityGain = 1.0;
+
+std::string Fmt(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+
+void CheckFinite(const Eigen::Isometry3d& X, const char* what) {
+  if (!X.matrix().allFinite()) throw InputError(std::string(what) + " pose must be finite");
+}
+
+// Which of the robot's joints are the gripper's fingers: its two prismatic joints.
+struct GripperJoints {
+  int left = -1;   // q indices
+  int right = -1;
+  double closed_gap_m = 0.0;  // pad gap at q = 0
+  double max_travel_m = 0.0;  // per finger
+  double effort_limit_N = 0.0;
+};
+
+std::optional<GripperJoints> FindGripper(const RobotModel& robot) {
+  std::vector<int> prismatic;
+  for (int k = 0; k < robot.num_positions(); ++k) {
+    if (robot.joints()[robot.movable_joints()[k]].type == JointType::kPrismatic) prismatic.push_back(k);
+  }
+  if (prismatic.size() != 2) return std::nullopt;
+  const Joint& a = robot.joints()[robot.movable_joints()[prismatic[0]]];
+  const Joint& b = robot.joints()[robot.movable_joints()[prismatic[1]]];
+  if (a.parent_link != b.parent_link) return std::nullopt;
+  GripperJoints g;
+  g.left = prismatic[0];
+  g.right = prismatic[1];
+  // Pad gap at q = 0: the inner faces of the fingers' boxes along the first finger's axis.
+  const Eigen::Vector3d axis_P = (a.X_PJ.rotation() * a.axis_J).normalized();  // opening direction of a
+  auto inner_face = [&](const Joint& j) {
+    // The finger box's extreme point towards the centre line, measured along axis_P.
+    const Eigen::Vector3d open_P = (j.X_PJ.rotation() * j.axis_J).normalized();
+    double best = std::numeric_limits<double>::infinity();
+    for (const CollisionShape& shape : robot.links()[j.child_link].collisions) {
+      if (shape.type != ShapeType::kBox) continue;
+      const Eigen::Isometry3d X_PS = j.X_PJ * shape.X_LS;
+      // Support point of the box in the closing direction (-open_P).
+      Eigen::Vector3d p = X_PS.translation();
+      for (int i = 0; i < 3; ++i) {
+        const Eigen::Vector3d e = X_PS.rotation().col(i) * shape.box_size_m(i) / 2;
+        p += (e.dot(-open_P) > 0 ? e : -e);
+      }
+      best = std::min(best, p.dot(open_P));
+    }
+    return best;  // distance of the inner face from the centre line, along this finger's opening axis
+  };
+  const double face_a = inner_face(a);
+  const double face_b = inner_face(b);
+  if (!std::isfinite(face_a) || !std::isfinite(face_b) || axis_P.dot(b.X_PJ.rotation() * b.axis_J) > -0.99) {
+    return std::nullopt;
+  }
+  g.closed_gap_m = face_a + face_b;
+  g.max_travel_m = std::min(a.limits.upper, b.limits.upper);
+  g.effort_limit_N = std::min(a.limits.effort, b.limits.effort);
+  return g;
+}
+
+}  // namespace
+
+const char* SceneBodyName(SceneBody body) {
+  switch (body) {
+    case SceneBody::kRobot: return "robot";
+    case SceneBody::kRing: return "ring";
+    case SceneBody::kPeg: return "peg";
+    case SceneBody::kPlatform: return "platform";
+    case SceneBody::kGround: return "ground";
+  }
+  return "?";
+}
+
+SceneBody ParseSceneBody(const std::string& name) {
+  for (const SceneBody body : {SceneBody::kRobot, SceneBody::kRing, SceneBody::kPeg, SceneBody::kPlatform,
+                               SceneBody::kGround}) {
+    if (name == SceneBodyName(body)) return body;
+  }
+  throw InputError("unknown body '" + name + "' (bodies: robot, ring, peg, platform, ground)");
+}
+
+const char* ControlModeName(ControlMode mode) {
+  return mode == ControlMode::kComputedTorque ? "torque" : "motors";
+}
+
+struct PhysicsWorld::Impl {
+  Impl(const Scene& scene_in, const RobotModel& robot_model) : scene(scene_in), model(robot_model), dynamics(model) {}
+
+  Scene scene;
+  const RobotModel& model;
+  InverseDynamics dynamics;
+
+  btDefaultCollisionConfiguration collision_configuration;
+  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+
+  std::unique_ptr<RobotMultibody> robot;
+  std::optional<GripperJoints> gripper;
+  std::unique_ptr<btMultiBodyGearConstraint> finger_gear;
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
+
+  RingCollisionShape ring_shape;
+  std::unique_ptr<btRigidBody> ring;
+  // The ring body's frame is at its centre of mass: p_RCm from the ring's centre (dented ring).
+  Eigen::Vector3d p_RCm = Eigen::Vector3d::Zero();
+  std::unique_ptr<btCylinderShapeZ> peg_shape;
+  std::unique_ptr<btRigidBody> peg;
+  std::unique_ptr<btBoxShape> platform_shape;
+  std::unique_ptr<btRigidBody> platform;
+  std::unique_ptr<btBoxShape> ground_shape;
+  std::unique_ptr<btRigidBody> ground;
+
+  // Arm reference: a held position, or a trajectory started at trajectory_start_s.
+  Eigen::VectorXd hold_q;
+  std::optional<JointTrajectory> trajectory;
+  double trajectory_start_s = 0.0;
+  std::vector<bool> arm_joint;  // q indices the controller tracks (all but the fingers)
+
+  ~Impl() {
+    // Bullet objects refer to each other: remove from the world before anything is freed.
+    if (finger_gear) world->removeMultiBodyConstraint(finger_gear.get());
+    for (auto& motor : motors) world->removeMultiBodyConstraint(motor.get());
+    for (btRigidBody* body : {ring.get(), peg.get(), platform.get(), ground.get()}) {
+      if (body) world->removeRigidBody(body);
+    }
+    robot.reset();
+    world.reset();
+  }
+
+  std::optional<SceneBody> BodyOf(const btCollisionObject* object) const {
+    if (object == ring.get()) return SceneBody::kRing;
+    if (object == peg.get()) return SceneBody::kPeg;
+    if (object == platform.get()) return SceneBody::kPlatform;
+    if (object == ground.get()) return SceneBody::kGround;
+    if (robot->BodyOfCollider(object)) return SceneBody::kRobot;
+    return std::nullopt;
+  }
+
+  std::string LinkName(const btCollisionObject* object) const {
+    const auto body = robot->BodyOfCollider(object);
+    return body ? model.links()[robot->PrimaryLinkOfBody(*body)].name : std::string();
+  }
+
+  std::unique_ptr<btRigidBody> MakeStatic(btCollisionShape& shape, const Eigen::Isometry3d& X_W, double friction) {
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, &shape);
+    info.m_startWorldTransform = ToBt(X_W);
+    info.m_friction = friction;
+    auto body = std::make_unique<btRigidBody>(info);
+    world->addRigidBody(body.get());
+    return body;
+  }
+};
+
+PhysicsWorld::PhysicsWorld(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q,
+                           const PhysicsSettings& settings)
+    : impl_(std::make_unique<Impl>(scene, robot)), settings_(settings) {
+  SetTimeStep(settings.time_step_s);
+  if (!std::isfinite(settings.gripper_speed_mps) || settings.gripper_speed_mps <= 0) {
+    throw InputError("gripper speed must be > 0 m/s");
+  }
+  if (settings.solver_iterations < 1 || settings.solver_iterations > 10000) {
+    throw InputError("solver iterations must be 1..10000, got " + std::to_string(settings.solver_iterations));
+  }
+  if (q.size() != robot.num_positions() || !q.allFinite()) throw InputError("robot positions must be finite, one per joint");
+  Impl& s = *impl_;
+  s.dispatcher = std::make_unique<btCollisionDispatcher>(&s.collision_configuration);
+  s.world = std::make_unique<btMultiBodyDynamicsWorld>(s.dispatcher.get(), &s.broadphase, &s.solver,
+                                                       &s.collision_configuration);
+  s.world->setGravity(ToBt(scene.gravity_W));
+  s.world->getDispatchInfo().m_deterministicOverlappingPairs = true;
+  SetSolverIterations(settings.solver_iterations);
+  SetResidualThreshold(settings.residual_threshold);
+
+  s.robot = std::make_unique<RobotMultibody>(robot, scene.robot.X_WBase, *s.world, /*friction=*/1.0,
+                                             btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
+  s.robot->SetState(q, Eigen::VectorXd::Zero(q.size()));
+  s.hold_q = q;
+  applied_efforts_ = Eigen::VectorXd::Zero(q.size());
+  s.arm_joint.assign(q.size(), true);
+
+  s.gripper = FindGripper(robot);
+  gripper_force_limit_N_ = scene.robot.gripper_force_limit_N;
+  if (s.gripper) {
+    s.arm_joint[s.gripper->left] = s.arm_joint[s.gripper->right] = false;
+    // Both fingers move as one: q_left - q_right = 0 (each q is that finger's distance from the centre).
+    s.finger_gear = std::make_unique<btMultiBodyGearConstraint>(
+        &s.robot->multibody(), s.gripper->left, &s.robot->multibody(), s.gripper->right, btVector3(0, 0, 0),
+        btVector3(0, 0, 0), btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
+    s.finger_gear->setGearRatio(-1.0);
+    s.finger_gear->setMaxAppliedImpulse(1e3);
+    s.world->addMultiBodyConstraint(s.finger_gear.get());
+    gripper_command_width_m_ = gripper_width_m();
+    finger_reference_q_ = 0.5 * (q(s.gripper->left) + q(s.gripper->right));
+  }
+  if (settings.control == ControlMode::kJointMotors) {
+    for (int k = 0; k < robot.num_positions(); ++k) {
+      if (!s.arm_joint[k]) continue;
+      const double effort = robot.joints()[robot.movable_joints()[k]].limits.effort;
+      auto motor = std::make_unique<btMultiBodyJointMotor>(&s.robot->multibody(), k, 0.0,
+                                                            effort * settings.time_step_s);
+      s.world->addMultiBodyConstraint(motor.get());
+      s.motors.push_back(std::move(motor));
+    }
+  }
+
+  // The ring: a torus of segments with the torus's own mass properties.
+  RingShapeOptions ring_options;
+  ring_options.segments = settings.ring_segments;
+  s.ring_shape = BuildRingCollisionShape(scene.ring, ring_options);
+  const RingMassProperties mass = ComputeRingMassProperties(scene.ring, ring_options);
+  s.p_RCm = mass.p_RCm_m;
+  btCompoundShape& compound = *s.ring_shape.compound;
+  for (int i = 0; i < compound.getNumChildShapes(); ++i) {
+    btTransform X_CmChild = compound.getChildTransform(i);
+    X_CmChild.setOrigin(X_CmChild.getOrigin() - ToBt(s.p_RCm));
+    compound.updateChildTransform(i, X_CmChild, /*shouldRecalculateLocalAabb=*/i + 1 == compound.getNumChildShapes());
+  }
+  btRigidBody::btRigidBodyConstructionInfo ring_info(
+      mass.mass_kg, nullptr, s.ring_shape.compound.get(),
+      ToBt(mass.I_principal_kgm2));  // the ring frame axes are principal for every profile
+  ring_info.m_startWorldTransform = ToBt(scene.ring.X_WRing * Eigen::Translation3d(s.p_RCm));
+  ring_info.m_friction = scene.ring.friction;
+  ring_info.m_spinningFriction = scene.ring.spinning_friction_m;
+  ring_info.m_rollingFriction = scene.ring.rolling_friction_m;
+  ring_info.m_linearDamping = 0.0;
+  ring_info.m_angularDamping = 0.0;
+  s.ring = std::make_unique<btRigidBody>(ring_info);
+  s.ring->setActivationState(DISABLE_DEACTIVATION);
+  // Positional friction anchors: without them Bullet's velocity-level friction lets a pinched ring
+  // creep (measured: 7 mm in 2 s at 5 N grip; 0.03 mm with anchors).
+  s.ring->setCollisionFlags(s.ring->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+  s.world->addRigidBody(s.ring.get());
+
+  s.peg_shape = std::make_unique<btCylinderShapeZ>(btVector3(scene.peg.radius_m, scene.peg.radius_m,
+                                                             scene.peg.length_m / 2));
+  s.peg = s.MakeStatic(*s.peg_shape, scene.peg.X_WCylinder, scene.peg.friction);
+  s.platform_shape = std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(scene.platform.size_m / 2)));
+  s.platform = s.MakeStatic(*s.platform_shape, scene.platform.X_WBox, scene.platform.friction);
+  if (scene.ground.enabled) {
+    s.ground_shape = std::make_unique<btBoxShape>(btVector3(kGroundHalfSize_m, kGroundHalfSize_m, kGroundHalfThickness_m));
+    Eigen::Isometry3d X_WGround = Eigen::Isometry3d::Identity();
+    X_WGround.translation() = Eigen::Vector3d(0, 0, scene.ground.height_m - kGroundHalfThickness_m);
+    s.ground = s.MakeStatic(*s.ground_shape, X_WGround, scene.ground.friction);
+  }
+}
+
+PhysicsWorld::~PhysicsWorld() = default;
+
+void PhysicsWorld::SetTimeStep(double time_step_s) {
+  if (!std::isfinite(time_step_s) || time_step_s <= 0 || time_step_s > 0.01) {
+    throw InputError("time step must be > 0 and <= 0.01 s, got " + Fmt(time_step_s));
+  }
+  settings_.time_step_s = time_step_s;
+  if (impl_) {
+    for (auto& motor : impl_->motors) {
+      const int k = motor->getLinkA();
+      motor->setMaxAppliedImpulse(impl_->model.joints()[impl_->model.movable_joints()[k]].limits.effort * time_step_s);
+    }
+  }
+}
+
+void PhysicsWorld::SetSolverIterations(int iterations) {
+  if (iterations < 1 || iterations > 10000) {
+    throw InputError("solver iterations must be 1..10000, got " + std::to_string(iterations));
+  }
+  settings_.solver_iterations = iterations;
+  impl_->world->getSolverInfo().m_numIterations = iterations;
+}
+
+void PhysicsWorld::SetResidualThreshold(double threshold) {
+  if (!std::isfinite(threshold) || threshold < 0) throw InputError("residual threshold must be >= 0, got " + Fmt(threshold));
+  settings_.residual_threshold = threshold;
+  impl_->world->getSolverInfo().m_leastSquaresResidualThreshold = threshold;
+}
+
+Eigen::VectorXd PhysicsWorld::q() const { return impl_->robot->q(); }
+Eigen::VectorXd PhysicsWorld::qd() const { return impl_->robot->qd(); }
+Eigen::Isometry3d PhysicsWorld::LinkPose(int link) const { return impl_->robot->LinkPose(link); }
+
+void PhysicsWorld::SetRobotPositions(const Eigen::VectorXd& q) {
+  if (q.size() != impl_->model.num_positions() || !q.allFinite()) {
+    throw InputError("robot positions must be finite, one per joint");
+  }
+  impl_->robot->SetState(q, Eigen::VectorXd::Zero(q.size()));
+  impl_->trajectory.reset();
+  impl_->hold_q = q;
+  if (impl_->gripper) {
+    gripper_command_width_m_ = gripper_width_m();
+    finger_reference_q_ = 0.5 * (q(impl_->gripper->left) + q(impl_->gripper->right));
+  }
+}
+
+void PhysicsWorld::HoldArm(const Eigen::VectorXd& q) {
+  if (q.size() != impl_->model.num_positions() || !q.allFinite()) throw InputError("hold positions must be finite");
+  impl_->trajectory.reset();
+  impl_->hold_q = q;
+}
+
+void PhysicsWorld::FollowTrajectory(JointTrajectory trajectory) {
+  // Trajectory time start_time_s() is now.
+  impl_->trajectory_start_s = time_s_ - trajectory.start_time_s();
+  impl_->trajectory = std::move(trajectory);
+}
+
+bool PhysicsWorld::following() const {
+  return impl_->trajectory && time_s_ - impl_->trajectory_start_s < impl_->trajectory->end_time_s();
+}
+
+Eigen::VectorXd PhysicsWorld::arm_reference_q() const {
+  Eigen::VectorXd q_ref = impl_->hold_q;
+  if (impl_->trajectory) {
+    const JointSample sample = impl_->trajectory->Sample(time_s_ - impl_->trajectory_start_s);
+    const auto& indices = impl_->trajectory->q_indices();
+    for (std::size_t j = 0; j < indices.size(); ++j) q_ref(indices[j]) = sample.q(static_cast<Eigen::Index>(j));
+  }
+  return q_ref;
+}
+
+// --- Gripper ---
+
+bool PhysicsWorld::has_gripper() const { return impl_->gripper.has_value(); }
+
+double PhysicsWorld::gripper_width_m() const {
+  if (!impl_->gripper) return 0.0;
+  const Eigen::VectorXd q = impl_->robot->q();
+  return impl_->gripper->closed_gap_m + q(impl_->gripper->left) + q(impl_->gripper->right);
+}
+
+double PhysicsWorld::gripper_max_width_m() const {
+  return impl_->gripper ? impl_->gripper->closed_gap_m + 2 * impl_->gripper->max_travel_m : 0.0;
+}
+double PhysicsWorld::gripper_min_width_m() const { return impl_->gripper ? impl_->gripper->closed_gap_m : 0.0; }
+
+double PhysicsWorld::gripper_force_N() const {
+  if (!impl_->gripper) return 0.0;
+  // Closing force: the efforts push each finger towards the centre (negative q).
+  return -0.5 * (applied_efforts_(impl_->gripper->left) + applied_efforts_(impl_->gripper->right));
+}
+
+void PhysicsWorld::SetGripperForceLimit(double force_N) {
+  if (!impl_->gripper) throw InputError("the robot has no gripper (two prismatic finger joints)");
+  if (!std::isfinite(force_N) || force_N <= 0 || force_N > impl_->gripper->effort_limit_N) {
+    throw InputError("gripper force must be > 0 and <= " + Fmt(impl_->gripper->effort_limit_N) +
+                     " N (the fingers' effort limit), got " + Fmt(force_N));
+  }
+  gripper_force_limit_N_ = force_N;
+}
+
+void PhysicsWorld::CommandGripperWidth(double width_m) {
+  if (!impl_->gripper) throw InputError("the robot has no gripper (two prismatic finger joints)");
+  const double lo = gripper_min_width_m();
+  const double hi = gripper_max_width_m();
+  if (!std::isfinite(width_m) || width_m < lo - 1e-12 || width_m > hi + 1e-12) {
+    throw InputError("gripper width must be within [" + Fmt(lo) + ", " + Fmt(hi) + "] m, got " + Fmt(width_m));
+  }
+  gripper_command_width_m_ = std::clamp(width_m, lo, hi);
+}
+
+// --- Ring and static bodies ---
+
+RingState PhysicsWorld::ring_state() const {
+  RingState state;
+  const Eigen::Isometry3d X_WCm = ToEigen(impl_->ring->getWorldTransform());
+  state.X_WRing = X_WCm * Eigen::Translation3d(-impl_->p_RCm);
+  state.w_WRing = ToEigen(impl_->ring->getAngularVelocity());
+  // Velocity of the ring's centre, not of its centre of mass.
+  state.v_WRing = ToEigen(impl_->ring->getLinearVelocity()) +
+                  state.w_WRing.cross(Eigen::Vector3d(state.X_WRing.translation() - X_WCm.translation()));
+  return state;
+}
+
+void PhysicsWorld::SetRingState(const RingState& state) {
+  CheckFinite(state.X_WRing, "ring");
+  if (!state.v_WRing.allFinite() || !state.w_WRing.allFinite()) throw InputError("ring velocity must be finite");
+  btRigidBody& ring = *impl_->ring;
+  const Eigen::Isometry3d X_WCm = state.X_WRing * Eigen::Translation3d(impl_->p_RCm);
+  const Eigen::Vector3d v_WCm =
+      state.v_WRing + state.w_WRing.cross(Eigen::Vector3d(X_WCm.translation() - state.X_WRing.translation()));
+  ring.setWorldTransform(ToBt(X_WCm));
+  ring.setInterpolationWorldTransform(ring.getWorldTransform());
+  ring.setLinearVelocity(ToBt(v_WCm));
+  ring.setAngularVelocity(ToBt(state.w_WRing));
+  ring.setInterpolationLinearVelocity(ring.getLinearVelocity());
+  ring.setInterpolationAngularVelocity(ring.getAngularVelocity());
+  ring.clearForces();
+  impl_->world->updateSingleAabb(&ring);
+}
+
+void PhysicsWorld::SetRingPose(const Eigen::Isometry3d& X_WRing) {
+  RingState state = ring_state();
+  state.X_WRing = X_WRing;
+  SetRingState(state);
+}
+
+void PhysicsWorld::SetPegPose(const Eigen::Isometry3d& X_WPeg) {
+  CheckFinite(X_WPeg, "peg");
+  impl_->peg->setWorldTransform(ToBt(X_WPeg));
+  impl_->world->updateSingleAabb(impl_->peg.get());
+}
+
+void PhysicsWorld::SetPlatformPose(const Eigen::Isometry3d& X_WPlatform) {
+  CheckFinite(X_WPlatform, "platform");
+  impl_->platform->setWorldTransform(ToBt(X_WPlatform));
+  impl_->world->updateSingleAabb(impl_->platform.get());
+}
+
+void PhysicsWorld::SetFriction(SceneBody body, double friction, std::optional<double> spinning_m,
+                               std::optional<double> rolling_m) {
+  for (const double value : {friction, spinning_m.value_or(0.0), rolling_m.value_or(0.0)}) {
+    if (!std::isfinite(value) || value < 0) throw InputError("friction values must be finite and >= 0, got " + Fmt(value));
+  }
+  Impl& s = *impl_;
+  if (body == SceneBody::kRobot) {
+    s.robot->SetFriction(friction, spinning_m.value_or(0.0), rolling_m.value_or(0.0));
+    return;
+  }
+  btCollisionObject* object = nullptr;
+  switch (body) {
+    case SceneBody::kRing: object = s.ring.get(); break;
+    case SceneBody::kPeg: object = s.peg.get(); break;
+    case SceneBody::kPlatform: object = s.platform.get(); break;
+    case SceneBody::kGround: object = s.ground.get(); break;
+    case SceneBody::kRobot: break;
+  }
+  if (!object) throw InputError("the scene has no ground (ground.enabled is false)");
+  object->setFriction(friction);
+  if (spinning_m) object->setSpinningFriction(*spinning_m);
+  if (rolling_m) object->setRollingFriction(*rolling_m);
+}
+
+std::vector<ContactReport> PhysicsWorld::Contacts(std::optional<SceneBody> body) const {
+  const Impl& s = *impl_;
+  std::vector<ContactReport> reports;
+  const double h = settings_.time_step_s;
+  btDispatcher* dispatcher = s.world->getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const auto a = s.BodyOf(manifold->getBody0());
+    const auto b = s.BodyOf(manifold->getBody1());
+    if (!a || !b) continue;
+    if (body && *a != *body && *b != *body) continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& point = manifold->getContactPoint(p);
+      ContactReport report;
+      report.body_a = SceneBodyName(*a);
+      report.link_a = s.LinkName(manifold->getBody0());
+      report.body_b = SceneBodyName(*b);
+      report.link_b = s.LinkName(manifold->getBody1());
+      report.p_W = 0.5 * (ToEigen(point.getPositionWorldOnA()) + ToEigen(point.getPositionWorldOnB()));
+      report.normal_W = ToEigen(point.m_normalWorldOnB);
+      report.distance_m = point.getDistance();
+      report.normal_force_N = point.getAppliedImpulse() / h;
+      report.friction_force_W = (point.m_appliedImpulseLateral1 * ToEigen(point.m_lateralFrictionDir1) +
+                                 point.m_appliedImpulseLateral2 * ToEigen(point.m_lateralFrictionDir2)) /
+                                h;
+      reports.push_back(std::move(report));
+    }
+  }
+  return reports;
+}
+
+bool PhysicsWorld::RingTouches(SceneBody body) const {
+  const Impl& s = *impl_;
+  btDispatcher* dispatcher = s.world->getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const auto a = s.BodyOf(manifold->getBody0());
+    const auto b = s.BodyOf(manifold->getBody1());
+    if (!a || !b) continue;
+    const bool pair = (*a == SceneBody::kRing && *b == body) || (*b == SceneBody::kRing && *a == body);
+    if (!pair) continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      if (manifold->getContactPoint(p).getDistance() <= kTouchDistance_m) return true;
+    }
+  }
+  return false;
+}
+
+// --- Stepping ---
+
+void PhysicsWorld::Step(int steps) {
+  if (steps < 0) throw InputError("step count must be >= 0, got " + std::to_string(steps));
+  Impl& s = *impl_;
+  const RobotModel& model = s.model;
+  const int n = model.num_positions();
+  const double h = settings_.time_step_s;
+  const double kp = settings_.control_frequency_rad_s * settings_.control_frequency_rad_s;
+  const double kd = 2.0 * settings_.control_damping_ratio * settings_.control_frequency_rad_s;
+  Eigen::VectorXd q_ref(n), qd_ref(n), qdd_ref(n), qdd_cmd(n), tau(n);
+  for (int i = 0; i < steps; ++i) {
+    const Eigen::VectorXd q = s.robot->q();
+    const Eigen::VectorXd qd = s.robot->qd();
+    const RingState ring_before = ring_state();
+
+    // The reference at the start of this step.
+    q_ref = s.hold_q;
+    qd_ref.setZero();
+    qdd_ref.setZero();
+    if (s.trajectory) {
+      const double t_traj = time_s_ - s.trajectory_start_s;
+      const JointSample sample = s.trajectory->Sample(t_traj);
+      const auto& indices = s.trajectory->q_indices();
+      for (std::size_t j = 0; j < indices.size(); ++j) {
+        const auto jj = static_cast<Eigen::Index>(j);
+        q_ref(indices[j]) = sample.q(jj);
+        qd_ref(indices[j]) = sample.qd(jj);
+        qdd_ref(indices[j]) = sample.qdd(jj);
+      }
+      if (s.gripper && s.trajectory->has_gripper_commands()) {
+        const double width_m = s.trajectory->GripperWidthAt_m(t_traj);
+        if (std::isfinite(width_m)) {
+          gripper_command_width_m_ = std::clamp(width_m, gripper_min_width_m(), gripper_max_width_m());
+        }
+      }
+      // Past its end the trajectory holds its last point for good.
+      if (t_traj >= s.trajectory->end_time_s()) {
+        s.hold_q = q_ref;
+        s.trajectory.reset();
+      }
+    }
+
+    tau.setZero();
+    if (settings_.control == ControlMode::kComputedTorque) {
+      for (int k = 0; k < n; ++k) {
+        qdd_cmd(k) = s.arm_joint[k] ? qdd_ref(k) + kp * (q_ref(k) - q(k)) + kd * (qd_ref(k) - qd(k)) : 0.0;
+      }
+      tau = s.dynamics.Compute(q, qd, qdd_cmd, s.scene.gravity_W, s.scene.robot.X_WBase);
+    } else {
+      for (auto& motor : s.motors) {
+        const int k = motor->getLinkA();
+        motor->setPositionTarget(q_ref(k), kMotorPositionGain);
+        motor->setVelocityTarget(qd_ref(k), kMotorVelocityGain);
+      }
+      // Gravity and inertia of the fingers still need their feed-forward below.
+      tau = s.dynamics.Compute(q, qd, Eigen::VectorXd::Zero(n), s.scene.gravity_W, s.scene.robot.X_WBase);
+      for (int k = 0; k < n; ++k) {
+        if (s.arm_joint[k]) tau(k) = 0.0;
+      }
+    }
+    for (int k = 0; k < n; ++k) {
+      if (!s.arm_joint[k]) continue;
+      const double effort = model.joints()[model.movable_joints()[k]].limits.effort;
+      tau(k) = std::clamp(tau(k), -effort, effort);
+    }
+    if (s.gripper) {
+      // Each finger: a position loop on a reference that moves towards the command at the grasp
+      // speed, saturating at the force limit. Blocked by the ring, the reference runs on to the
+      // command and the finger squeezes with the full force limit.
+      const double q_cmd = 0.5 * (gripper_command_width_m_ - s.gripper->closed_gap_m);
+      const double max_move = settings_.gripper_speed_mps * h;
+      finger_reference_q_ += std::clamp(q_cmd - finger_reference_q_, -max_move, max_move);
+      for (const int k : {s.gripper->left, s.gripper->right}) {
+        const double force =
+            tau(k) + kFingerStiffness_N_per_m * (finger_reference_q_ - q(k)) - kFingerDamping_Ns_per_m * qd(k);
+        tau(k) = std::clamp(force, -gripper_force_limit_N_, gripper_force_limit_N_);
+      }
+    }
+    s.robot->AddJointEfforts(tau);
+    s.world->stepSimulation(h, 0, h);
+
+    // Blow-up check: restore the state before this step and say which body failed.
+    std::string failure;
+    const Eigen::VectorXd q_after = s.robot->q();
+    const Eigen::VectorXd qd_after = s.robot->qd();
+    const RingState ring_after = ring_state();
+    if (!q_after.allFinite() || !qd_after.allFinite() || qd_after.cwiseAbs().maxCoeff() > kMaxJointSpeed) {
+      int worst = 0;
+      for (int k = 0; k < n; ++k) {
+        if (!std::isfinite(qd_after(k)) || !std::isfinite(q_after(k)) ||
+            std::abs(qd_after(k)) > std::abs(qd_after(worst))) {
+          worst = k;
+        }
+      }
+      failure = "robot joint " + model.joints()[model.movable_joints()[worst]].name + " velocity " +
+                Fmt(qd_after(worst)) + " exceeds " + Fmt(kMaxJointSpeed);
+    } else if (!ring_after.X_WRing.matrix().allFinite() || !ring_after.v_WRing.allFinite() ||
+               !ring_after.w_WRing.allFinite() || ring_after.v_WRing.norm() > kMaxSpeed_mps ||
+               ring_after.X_WRing.translation().norm() > kMaxDistance_m) {
+      failure = "ring speed " + Fmt(ring_after.v_WRing.norm()) + " m/s at " +
+                Fmt(ring_after.X_WRing.translation().norm()) + " m from the origin is absurd (limits " +
+                Fmt(kMaxSpeed_mps) + " m/s, " + Fmt(kMaxDistance_m) + " m)";
+    }
+    if (!failure.empty()) {
+      s.robot->SetState(q, qd);
+      SetRingState(ring_before);
+      throw SimulationError("simulation blew up at t = " + Fmt(time_s_ + h) + " s: " + failure +
+                            "; stopped, state kept at t = " + Fmt(time_s_) + " s");
+    }
+    applied_efforts_ = tau;
+    time_s_ += h;
+    ++step_count_;
+  }
+}
+
+}  // namespace ringtoss

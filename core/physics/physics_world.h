@@ -1,0 +1,150 @@
+#pragma once
+// The physical scene in Bullet (double precision): the robot as a btMultiBody driven by a joint
+// controller, the ring as a rigid torus of capsule segments, the peg (static cylinder), the
+// platform (static box) and the ground (a large static box). One internal step of the scene's
+// fixed time step per Step(); the same settings and commands give the same numbers every run
+// (deterministic overlapping pairs, everything rebuilt on construction).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/errors.h"
+#include "core/model/robot_model.h"
+#include "core/scene/scene.h"
+#include "core/trajectory/joint_trajectory.h"
+
+namespace ringtoss {
+
+// The simulation produced NaN or absurd values; stepping stopped and the last good state is kept.
+class SimulationError : public Error {
+ public:
+  using Error::Error;
+};
+
+enum class SceneBody { kRobot, kRing, kPeg, kPlatform, kGround };
+const char* SceneBodyName(SceneBody body);
+// Throws InputError for an unknown name (robot, ring, peg, platform, ground).
+SceneBody ParseSceneBody(const std::string& name);
+
+// How the arm joints follow their reference.
+enum class ControlMode {
+  kComputedTorque,  // τ = ID(q, q̇, q̈_ref + Kp e + Kd ė), clamped to the effort limits
+  kJointMotors,     // Bullet velocity/position motors, impulse bounded by effort · h
+};
+const char* ControlModeName(ControlMode mode);
+
+struct PhysicsSettings {
+  double time_step_s = 0.001;
+  // 40 N squeezing a 1 g ring needs ~200 iterations to converge (at 50 the grasp jitters and the
+  // ring slips 3 mm in 2 s; at 200, 0.09 mm). The early exit keeps easy steps cheap.
+  int solver_iterations = 200;
+  // The solver stops early once the residual is below this (Bullet's default 0 runs every iteration).
+  double residual_threshold = 1e-7;
+  int ring_segments = 16;
+  ControlMode control = ControlMode::kComputedTorque;
+  // Computed torque: natural frequency and damping ratio of the joint error dynamics.
+  double control_frequency_rad_s = 60.0;
+  double control_damping_ratio = 1.0;
+  // The fingers' reference moves towards the commanded width at this speed (a gentle grasp: the
+  // WSG 50 can go 0.42 m/s, but slamming 80 g of finger into a 1 g ring throws it out).
+  double gripper_speed_mps = 0.05;
+};
+
+struct RingState {
+  Eigen::Isometry3d X_WRing = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d v_WRing = Eigen::Vector3d::Zero();  // m/s, of the ring's centre
+  Eigen::Vector3d w_WRing = Eigen::Vector3d::Zero();  // rad/s
+};
+
+struct ContactReport {
+  std::string body_a, link_a;  // link: a robot link name, or empty for a single-body object
+  std::string body_b, link_b;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();         // midway between the two witness points
+  Eigen::Vector3d normal_W = Eigen::Vector3d::Zero();    // unit, from B towards A
+  double distance_m = 0.0;                               // negative when penetrating
+  double normal_force_N = 0.0;                           // applied impulse / time step
+  Eigen::Vector3d friction_force_W = Eigen::Vector3d::Zero();  // on A, lateral impulses / time step
+};
+
+class PhysicsWorld {
+ public:
+  // Builds the world from the scene as posed now, with the robot at q (at rest).
+  // Throws InputError for settings out of range.
+  PhysicsWorld(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q, const PhysicsSettings& settings);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  // Advances `steps` time steps. Throws SimulationError (naming the body) if the state becomes
+  // non-finite or absurd; the state is then the one before the failing step.
+  void Step(int steps = 1);
+  double time_s() const { return time_s_; }
+  long long step_count() const { return step_count_; }
+  const PhysicsSettings& settings() const { return settings_; }
+  void SetTimeStep(double time_step_s);
+  void SetSolverIterations(int iterations);
+  void SetResidualThreshold(double threshold);
+
+  // --- Robot ---
+  Eigen::VectorXd q() const;
+  Eigen::VectorXd qd() const;
+  // Joint efforts applied during the last step (N·m or N): controller output, after clamping.
+  const Eigen::VectorXd& applied_efforts() const { return applied_efforts_; }
+  // Teleports the robot to q at rest and holds it there.
+  void SetRobotPositions(const Eigen::VectorXd& q);
+  // Holds the arm joints at q (the fingers keep their own command).
+  void HoldArm(const Eigen::VectorXd& q);
+  // Follows a trajectory from now (its time 0 = now); afterwards holds its last point.
+  void FollowTrajectory(JointTrajectory trajectory);
+  bool following() const;
+  // The arm's current reference (what the controller tracks).
+  Eigen::VectorXd arm_reference_q() const;
+  Eigen::Isometry3d LinkPose(int link) const;
+
+  // --- Gripper (the robot's two prismatic finger joints, kept symmetric) ---
+  bool has_gripper() const;
+  double gripper_width_m() const;       // distance between the pads' inner faces
+  double gripper_max_width_m() const;
+  double gripper_min_width_m() const;
+  double gripper_force_limit_N() const { return gripper_force_limit_N_; }
+  // Squeeze force each finger applied during the last step (N, positive when closing).
+  double gripper_force_N() const;
+  void SetGripperForceLimit(double force_N);  // throws InputError unless 0 < force <= effort limit
+  void CommandGripperWidth(double width_m);    // throws InputError outside [min, max]
+  void OpenGripper() { CommandGripperWidth(gripper_max_width_m()); }
+  void CloseGripper() { CommandGripperWidth(gripper_min_width_m()); }
+  double gripper_command_width_m() const { return gripper_command_width_m_; }
+
+  // --- Ring ---
+  RingState ring_state() const;
+  void SetRingState(const RingState& state);  // throws InputError when not finite
+  void SetRingPose(const Eigen::Isometry3d& X_WRing);
+  void SetPegPose(const Eigen::Isometry3d& X_WPeg);
+  void SetPlatformPose(const Eigen::Isometry3d& X_WPlatform);
+
+  // --- Contact and friction ---
+  // Sliding friction coefficient, spinning and rolling friction (lengths, m; Bullet's convention).
+  // Bullet multiplies the two bodies' coefficients. Throws InputError for negative values.
+  void SetFriction(SceneBody body, double friction, std::optional<double> spinning_m, std::optional<double> rolling_m);
+  // Contact points of the last step, optionally only those touching `body`; ordered by body names.
+  std::vector<ContactReport> Contacts(std::optional<SceneBody> body = std::nullopt) const;
+  // Whether the ring touched this body during the last step.
+  bool RingTouches(SceneBody body) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  PhysicsSettings settings_;
+  double time_s_ = 0.0;
+  long long step_count_ = 0;
+  Eigen::VectorXd applied_efforts_;
+  double gripper_force_limit_N_ = 40.0;
+  double gripper_command_width_m_ = 0.0;
+  double finger_reference_q_ = 0.0;  // per finger, rate-limited towards the command
+};
+
+}  // namespace ringtoss

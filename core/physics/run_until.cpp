@@ -1,0 +1,52 @@
+#include "core/physics/run_until.h"
+
+#include <cmath>
+
+#include "core/errors.h"
+
+namespace ringtoss {
+
+const char* StopConditionName(StopCondition condition) {
+  return condition == StopCondition::kRest ? "rest" : "landed";
+}
+
+bool RingIsSlow(const RingState& ring, const RestCriteria& criteria) {
+  return ring.v_WRing.norm() < criteria.max_speed_mps && ring.w_WRing.norm() < criteria.max_angular_speed_rad_s;
+}
+
+RunResult RunUntil(PhysicsWorld& world, StopCondition condition, double timeout_s, const RestCriteria& criteria) {
+  if (!std::isfinite(timeout_s) || timeout_s <= 0 || timeout_s > 3600) {
+    throw InputError("timeout must be > 0 and <= 3600 s, got " + std::to_string(timeout_s));
+  }
+  const double h = world.settings().time_step_s;
+  const long long max_steps = static_cast<long long>(std::ceil(timeout_s / h - 1e-9));
+  const long long hold_steps = static_cast<long long>(std::ceil(criteria.hold_s / h - 1e-9));
+  RunResult result;
+  long long slow_steps = 0;
+  bool flew_free = false;
+  const SceneBody supports[] = {SceneBody::kPeg, SceneBody::kPlatform, SceneBody::kGround};
+  while (result.steps < max_steps) {
+    world.Step();
+    ++result.steps;
+    if (condition == StopCondition::kRest) {
+      slow_steps = RingIsSlow(world.ring_state(), criteria) ? slow_steps + 1 : 0;
+      if (slow_steps >= hold_steps) {
+        result.reached = true;
+        break;
+      }
+      continue;
+    }
+    bool touches_support = false;
+    for (const SceneBody body : supports) touches_support = touches_support || world.RingTouches(body);
+    const bool touches_robot = world.RingTouches(SceneBody::kRobot);
+    if (!touches_support && !touches_robot) flew_free = true;
+    if (flew_free && touches_support && !touches_robot) {
+      result.reached = true;
+      break;
+    }
+  }
+  result.t_s = world.time_s();
+  return result;
+}
+
+}  // namespace ringtoss
