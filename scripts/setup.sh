@@ -12,7 +12,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev liburdfdom-dev liburdfdom-headers-dev libyaml-cpp-dev libedit-dev
   libgtest-dev libgmock-dev libbenchmark-dev libnlopt-cxx-dev libbullet-dev
-  liborocos-kdl-dev libkdl-parser-dev
+  liborocos-kdl-dev libkdl-parser-dev libmujoco-dev
 )
 
 missing=()

@@ -22,7 +22,8 @@ Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
   return S;
 }
 
-// Inertia about a point displaced by p from the centre of mass (parallel-axis theorem).
+// Inertia about a point displaced by p from the centre of mass (parallel-axis theorem:
+// I + m(|p|² 1 − p pᵀ), and Skew(p)² = p pᵀ − |p|² 1).
 Eigen::Matrix3d ShiftInertia(const Eigen::Matrix3d& I_Cm, double mass, const Eigen::Vector3d& p) {
   return I_Cm - mass * Skew(p) * Skew(p);
 }
@@ -92,7 +93,8 @@ RobotMultibody::RobotMultibody(const RobotModel& model, const Eigen::Isometry3d&
       continue;
     }
     body.p_LbCm = first_moment[b] / body.mass_kg;
-    body.I_Cm_Lb = ShiftInertia(I_Lbo[b], body.mass_kg, -body.p_LbCm);
+    // Back from Lb's origin to the centre of mass: subtract the parallel-axis term.
+    body.I_Cm_Lb = I_Lbo[b] + body.mass_kg * Skew(body.p_LbCm) * Skew(body.p_LbCm);
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(0.5 * (body.I_Cm_Lb + body.I_Cm_Lb.transpose()));
     Eigen::Matrix3d R_LbB = eigen.eigenvectors();
     if (R_LbB.determinant() < 0) R_LbB.col(2) *= -1.0;

@@ -172,6 +172,15 @@ JointTrajectory::JointTrajectory(const RobotModel& robot, std::vector<std::strin
     }
   }
 
+  double width_m = std::numeric_limits<double>::quiet_NaN();
+  int phase_knot = -1;
+  for (std::size_t k = 0; k < knots_.size(); ++k) {
+    if (!std::isnan(knots_[k].gripper_width_m)) width_m = knots_[k].gripper_width_m;
+    if (!knots_[k].phase.empty()) phase_knot = static_cast<int>(k);
+    active_gripper_width_m_.push_back(width_m);
+    active_phase_knot_.push_back(phase_knot);
+  }
+
   if (with_qd) {
     for (const TrajectoryKnot& knot : knots_) knot_qd_.push_back(knot.qd);
     return;
@@ -221,28 +230,23 @@ bool JointTrajectory::has_phases() const {
 }
 
 double JointTrajectory::GripperWidthAt_m(double t_s) const {
-  double width_m = std::numeric_limits<double>::quiet_NaN();
-  for (const TrajectoryKnot& knot : knots_) {
-    if (knot.t_s > t_s) break;
-    if (!std::isnan(knot.gripper_width_m)) width_m = knot.gripper_width_m;
-  }
-  return width_m;
+  const int k = LastKnotAtOrBefore(t_s);
+  return k < 0 ? std::numeric_limits<double>::quiet_NaN() : active_gripper_width_m_[k];
 }
 
 std::string JointTrajectory::PhaseAt(double t_s) const {
-  std::string phase;
-  for (const TrajectoryKnot& knot : knots_) {
-    if (knot.t_s > t_s) break;
-    if (!knot.phase.empty()) phase = knot.phase;
-  }
-  return phase;
+  const int k = LastKnotAtOrBefore(t_s);
+  return k < 0 || active_phase_knot_[k] < 0 ? std::string() : knots_[active_phase_knot_[k]].phase;
+}
+
+int JointTrajectory::LastKnotAtOrBefore(double t_s) const {
+  const auto after = std::upper_bound(knots_.begin(), knots_.end(), t_s,
+                                      [](double t, const TrajectoryKnot& knot) { return t < knot.t_s; });
+  return static_cast<int>(after - knots_.begin()) - 1;
 }
 
 int JointTrajectory::SegmentAt(double t_s) const {
-  const auto after = std::upper_bound(knots_.begin(), knots_.end(), t_s,
-                                      [](double t, const TrajectoryKnot& knot) { return t < knot.t_s; });
-  const int i = static_cast<int>(after - knots_.begin()) - 1;
-  return std::clamp(i, 0, static_cast<int>(knots_.size()) - 2);
+  return std::clamp(LastKnotAtOrBefore(t_s), 0, static_cast<int>(knots_.size()) - 2);
 }
 
 void JointTrajectory::EvaluateSegment(int i, double tau_s, JointSample& out) const {

@@ -79,7 +79,7 @@ class JointTrajectory {
   // or >= 0. Positions are not checked against limits here (CheckLimits does). Throws InputError.
   JointTrajectory(const RobotModel& robot, std::vector<std::string> joint_names, std::vector<TrajectoryKnot> knots);
 
-  // State at time t_s (any finite t; holds before and after, see above).
+  // State at time t_s (holds before and after, see above). Throws InputError for NaN.
   JointSample Sample(double t_s) const;
 
   double start_time_s() const { return knots_.front().t_s; }
@@ -112,6 +112,8 @@ class JointTrajectory {
  private:
   // Index i of the segment [t_i, t_i+1] holding t (t within [start, end]).
   int SegmentAt(double t_s) const;
+  // Index of the last knot at or before t_s, or -1 before the first.
+  int LastKnotAtOrBefore(double t_s) const;
   // Position, velocity and acceleration of every joint at tau_s into segment i.
   void EvaluateSegment(int i, double tau_s, JointSample& out) const;
 
@@ -120,6 +122,10 @@ class JointTrajectory {
   std::vector<TrajectoryKnot> knots_;
   // Knot velocities used by the cubic segments: the knots' qd, or the spline's for q-only knots.
   std::vector<Eigen::VectorXd> knot_qd_;
+  // Per knot: the gripper command and the index of the phase label in force there (-1: none), so
+  // the controller's per-step look-ups are O(log n).
+  std::vector<double> active_gripper_width_m_;
+  std::vector<int> active_phase_knot_;
 };
 
 }  // namespace ringtoss
