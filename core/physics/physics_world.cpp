@@ -338,6 +338,14 @@ void PhysicsWorld::HoldArm(const Eigen::VectorXd& q) {
 }
 
 void PhysicsWorld::FollowTrajectory(JointTrajectory trajectory) {
+  for (const TrajectoryKnot& knot : trajectory.knots()) {
+    if (std::isnan(knot.gripper_width_m)) continue;
+    if (!impl_->gripper) throw InputError("the trajectory commands a gripper the robot does not have");
+    if (knot.gripper_width_m < gripper_min_width_m() - 1e-12 || knot.gripper_width_m > gripper_max_width_m() + 1e-12) {
+      throw InputError("trajectory gripper width " + Fmt(knot.gripper_width_m) + " m at t = " + Fmt(knot.t_s) +
+                       " s is outside [" + Fmt(gripper_min_width_m()) + ", " + Fmt(gripper_max_width_m()) + "] m");
+    }
+  }
   // Trajectory time start_time_s() is now.
   impl_->trajectory_start_s = time_s_ - trajectory.start_time_s();
   impl_->trajectory = std::move(trajectory);
@@ -469,24 +477,32 @@ void PhysicsWorld::SetFriction(SceneBody body, double friction, std::optional<do
   if (rolling_m) object->setRollingFriction(*rolling_m);
 }
 
-std::vector<ContactReport> PhysicsWorld::Contacts(std::optional<SceneBody> body) const {
-  const Impl& s = *impl_;
-  std::vector<ContactReport> reports;
-  const double h = settings_.time_step_s;
+// Calls visit(manifold, a, b) for every contact manifold between two of the scene's bodies, in
+// the dispatcher's (deterministic) order, until visit returns false.
+template <typename Visit>
+void ForEachSceneManifold(const PhysicsWorld::Impl& s, Visit visit) {
   btDispatcher* dispatcher = s.world->getDispatcher();
   for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
     const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
     const auto a = s.BodyOf(manifold->getBody0());
     const auto b = s.BodyOf(manifold->getBody1());
-    if (!a || !b) continue;
-    if (body && *a != *body && *b != *body) continue;
-    for (int p = 0; p < manifold->getNumContacts(); ++p) {
-      const btManifoldPoint& point = manifold->getContactPoint(p);
+    if (a && b && !visit(*manifold, *a, *b)) return;
+  }
+}
+
+std::vector<ContactReport> PhysicsWorld::Contacts(std::optional<SceneBody> body) const {
+  const Impl& s = *impl_;
+  std::vector<ContactReport> reports;
+  const double h = settings_.time_step_s;
+  ForEachSceneManifold(s, [&](const btPersistentManifold& manifold, SceneBody a, SceneBody b) {
+    if (body && a != *body && b != *body) return true;
+    for (int p = 0; p < manifold.getNumContacts(); ++p) {
+      const btManifoldPoint& point = manifold.getContactPoint(p);
       ContactReport report;
-      report.body_a = SceneBodyName(*a);
-      report.link_a = s.LinkName(manifold->getBody0());
-      report.body_b = SceneBodyName(*b);
-      report.link_b = s.LinkName(manifold->getBody1());
+      report.body_a = SceneBodyName(a);
+      report.link_a = s.LinkName(manifold.getBody0());
+      report.body_b = SceneBodyName(b);
+      report.link_b = s.LinkName(manifold.getBody1());
       report.p_W = 0.5 * (ToEigen(point.getPositionWorldOnA()) + ToEigen(point.getPositionWorldOnB()));
       report.normal_W = ToEigen(point.m_normalWorldOnB);
       report.distance_m = point.getDistance();
@@ -496,25 +512,21 @@ std::vector<ContactReport> PhysicsWorld::Contacts(std::optional<SceneBody> body)
                                 h;
       reports.push_back(std::move(report));
     }
-  }
+    return true;
+  });
   return reports;
 }
 
 bool PhysicsWorld::RingTouches(SceneBody body) const {
-  const Impl& s = *impl_;
-  btDispatcher* dispatcher = s.world->getDispatcher();
-  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
-    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
-    const auto a = s.BodyOf(manifold->getBody0());
-    const auto b = s.BodyOf(manifold->getBody1());
-    if (!a || !b) continue;
-    const bool pair = (*a == SceneBody::kRing && *b == body) || (*b == SceneBody::kRing && *a == body);
-    if (!pair) continue;
-    for (int p = 0; p < manifold->getNumContacts(); ++p) {
-      if (manifold->getContactPoint(p).getDistance() <= kTouchDistance_m) return true;
+  bool touches = false;
+  ForEachSceneManifold(*impl_, [&](const btPersistentManifold& manifold, SceneBody a, SceneBody b) {
+    const bool pair = (a == SceneBody::kRing && b == body) || (b == SceneBody::kRing && a == body);
+    for (int p = 0; pair && p < manifold.getNumContacts(); ++p) {
+      touches = touches || manifold.getContactPoint(p).getDistance() <= kTouchDistance_m;
     }
-  }
-  return false;
+    return !touches;
+  });
+  return touches;
 }
 
 // --- Stepping ---

@@ -98,7 +98,8 @@ class PhysicsWorld {
   void SetRobotPositions(const Eigen::VectorXd& q);
   // Holds the arm joints at q (the fingers keep their own command).
   void HoldArm(const Eigen::VectorXd& q);
-  // Follows a trajectory from now (its time 0 = now); afterwards holds its last point.
+  // Follows a trajectory from now (its start_time_s() = now); afterwards holds its last point.
+  // Throws InputError for a gripper command the fingers cannot reach.
   void FollowTrajectory(JointTrajectory trajectory);
   bool following() const;
   // The arm's current reference (what the controller tracks).
@@ -135,8 +136,9 @@ class PhysicsWorld {
   // Whether the ring touched this body during the last step.
   bool RingTouches(SceneBody body) const;
 
+  struct Impl;  // the Bullet objects (physics_world.cpp)
+
  private:
-  struct Impl;
   std::unique_ptr<Impl> impl_;
   PhysicsSettings settings_;
   double time_s_ = 0.0;

@@ -106,6 +106,7 @@ class MujocoWorld {
   Eigen::VectorXd hold_q_;
   std::optional<JointTrajectory> trajectory_;
   double trajectory_start_s_ = 0.0;
+  std::vector<int> trajectory_column_;  // per robot q index: its column in the trajectory, or -1
   // Work buffers (nv).
   Eigen::VectorXd qdd_cmd_, m_qdd_;
 };

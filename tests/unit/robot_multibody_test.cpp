@@ -16,13 +16,19 @@
 namespace ringtoss {
 namespace {
 
-TEST(RobotMultibodyTest, BulletAccelerationsMatchOurInverseDynamics) {
-  const RobotModel robot = RobotModel::FromUrdfFile(RINGTOSS_SOURCE_DIR "/scenes/models/iiwa14_wsg50.urdf");
+// A bare multibody world with Bullet's default collision set-up.
+struct BareWorld {
   btDefaultCollisionConfiguration configuration;
-  btCollisionDispatcher dispatcher(&configuration);
+  btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
-  btMultiBodyDynamicsWorld world(&dispatcher, &broadphase, &solver, &configuration);
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
+};
+
+TEST(RobotMultibodyTest, BulletAccelerationsMatchOurInverseDynamics) {
+  const RobotModel robot = RobotModel::FromUrdfFile(RINGTOSS_SOURCE_DIR "/scenes/models/iiwa14_wsg50.urdf");
+  BareWorld bare;
+  btMultiBodyDynamicsWorld& world = bare.world;
   const Eigen::Vector3d gravity_W(0, 0, -9.81);
   world.setGravity(btVector3(0, 0, -9.81));
   // A tilted base: gravity must enter through the base pose too.
@@ -59,11 +65,8 @@ TEST(RobotMultibodyTest, BulletAccelerationsMatchOurInverseDynamics) {
 
 TEST(RobotMultibodyTest, MergedBodiesKeepTheUrdfMass) {
   const RobotModel robot = RobotModel::FromUrdfFile(RINGTOSS_SOURCE_DIR "/scenes/models/iiwa14_wsg50.urdf");
-  btDefaultCollisionConfiguration configuration;
-  btCollisionDispatcher dispatcher(&configuration);
-  btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
-  btMultiBodyDynamicsWorld world(&dispatcher, &broadphase, &solver, &configuration);
+  BareWorld bare;
+  btMultiBodyDynamicsWorld& world = bare.world;
   RobotMultibody multibody(robot, Eigen::Isometry3d::Identity(), world, 1.0, btBroadphaseProxy::DefaultFilter,
                            btBroadphaseProxy::AllFilter);
   double urdf_mass = 0.0;
