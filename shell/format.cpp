@@ -42,7 +42,7 @@ std::string Pad(const std::string& text, std::size_t width, bool left_align) {
 Eigen::Vector3d PrintableRpy(const Eigen::Matrix3d& R) {
   Eigen::Vector3d rpy = RpyFromRotation(R);
   for (int i : {0, 2}) {  // roll and yaw live in [-pi, pi]; pitch never reaches ±pi
-    if (rpy(i) < -std::numbers::pi + 1e-9) rpy(i) += 2 * std::numbers::pi;
+    if (rpy(i) < -std::numbers::pi + 1e-6) rpy(i) += 2 * std::numbers::pi;  // would print as -3.141593
   }
   return rpy;
 }

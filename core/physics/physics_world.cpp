@@ -28,9 +28,6 @@ constexpr double kTouchDistance_m = 1e-4;
 // Ground: a large static box (cheaper than btStaticPlaneShape, whose infinite AABB meets everything).
 constexpr double kGroundHalfSize_m = 20.0;
 constexpr double kGroundHalfThickness_m = 0.5;
-// Finger position loop (per finger, before the force limit).
-constexpr double kFingerStiffness_N_per_m = 2000.0;
-constexpr double kFingerDamping_Ns_per_m = 40.0;
 // Joint motors: position gain (fraction of the error corrected per step) and velocity gain.
 constexpr double kMotorPositionGain = 0.2;
 constexpr double kMotorVelocityGain = 1.0;
@@ -604,7 +601,8 @@ void PhysicsWorld::Step(int steps) {
       finger_reference_q_ += std::clamp(q_cmd - finger_reference_q_, -max_move, max_move);
       for (const int k : {s.gripper->left, s.gripper->right}) {
         const double force =
-            tau(k) + kFingerStiffness_N_per_m * (finger_reference_q_ - q(k)) - kFingerDamping_Ns_per_m * qd(k);
+            tau(k) + settings_.finger_stiffness_N_per_m * (finger_reference_q_ - q(k)) -
+            settings_.finger_damping_Ns_per_m * qd(k);
         tau(k) = std::clamp(force, -gripper_force_limit_N_, gripper_force_limit_N_);
       }
     }

@@ -52,6 +52,9 @@ struct PhysicsSettings {
   // The fingers' reference moves towards the commanded width at this speed (a gentle grasp: the
   // WSG 50 can go 0.42 m/s, but slamming 80 g of finger into a 1 g ring throws it out).
   double gripper_speed_mps = 0.05;
+  // Each finger's position loop on that reference (before the force limit).
+  double finger_stiffness_N_per_m = 2000.0;
+  double finger_damping_Ns_per_m = 40.0;
 };
 
 struct RingState {

@@ -147,11 +147,16 @@ RobotMultibody::RobotMultibody(const RobotModel& model, const Eigen::Isometry3d&
     btMultiBodyLinkCollider* collider = MakeCollider(b, links);
     collider->setFriction(friction);
     if (b < 0) {
+      // The fixed base never moves: as a static object it skips the static scenery (its foot
+      // sits in the ground; that zero-force contact kept the solver from ever exiting early).
       multibody_->setBaseCollider(collider);
+      collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+      world_.addCollisionObject(collider, btBroadphaseProxy::StaticFilter,
+                                collision_mask & ~btBroadphaseProxy::StaticFilter);
     } else {
       multibody_->getLink(b).m_collider = collider;
+      world_.addCollisionObject(collider, collision_group, collision_mask);
     }
-    world_.addCollisionObject(collider, collision_group, collision_mask);
   }
 
   for (int k = 0; k < num_bodies; ++k) {

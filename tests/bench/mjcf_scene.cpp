@@ -62,9 +62,9 @@ void EmitInertial(const Link& link, const std::string& indent, std::ostringstrea
   // MuJoCo takes fullinertia without an orientation: the inertia about Cm in the link's axes.
   const Eigen::Matrix3d R = in.X_LCm.rotation();
   const Eigen::Matrix3d I = R * in.I_Cm_kgm2 * R.transpose();
-  out << indent << "<inertial pos=\"" << Vec(in.X_LCm.translation()) << "\" mass=\"" << Num(in.mass_kg) << "\" fullinertia=\""
-      << Num(I(0, 0)) << " " << Num(I(1, 1)) << " " << Num(I(2, 2)) << " " << Num(I(0, 1)) << " " << Num(I(0, 2))
-      << " " << Num(I(1, 2)) << "\"/>\n";
+  out << indent << "<inertial pos=\"" << Vec(in.X_LCm.translation()) << "\" mass=\"" << Num(in.mass_kg)
+      << "\" fullinertia=\"" << Num(I(0, 0)) << " " << Num(I(1, 1)) << " " << Num(I(2, 2)) << " " << Num(I(0, 1)) << " "
+      << Num(I(0, 2)) << " " << Num(I(1, 2)) << "\"/>\n";
 }
 
 // The link's body (at X_PB in its parent body), with its joint, inertial, geoms and children.
@@ -104,11 +104,12 @@ std::string BuildMjcf(const Scene& scene, const RobotModel& robot, int ring_segm
   out << "<mujoco model=\"ringtoss_" << robot.name() << "\">\n"
       << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
       << "  <option timestep=\"" << Num(h) << "\" gravity=\"" << Vec(scene.gravity_W)
-      << "\" integrator=\"Euler\"/>\n"
+      << "\" integrator=\"Euler\" cone=\"elliptic\" impratio=\"10\"/>\n"
       << "  <size njmax=\"2000\" nconmax=\"500\"/>\n"
       << "  <default>\n"
       // solref (2h, 1): see the header. The robot collides with the rest but not with itself.
-      << "    <geom solref=\"" << Num(2 * h) << " 1\" contype=\"1\" conaffinity=\"3\" condim=\"3\"/>\n"
+      << "    <geom solref=\"" << Num(2 * h) << " 1\" solimp=\"0.95 0.99 0.001\" contype=\"1\" conaffinity=\"3\" "
+      << "condim=\"3\"/>\n"
       << "    <equality solref=\"" << Num(2 * h) << " 1\"/>\n"
       << "    <default class=\"robot\">\n"
       << "      <geom contype=\"2\" conaffinity=\"1\" " << Friction(1.0) << "/>\n"
@@ -195,6 +196,10 @@ MujocoWorld::MujocoWorld(const Scene& scene, const RobotModel& robot, const Eige
     arm_joint_.push_back(!finger);
     if (finger) (finger_left_ < 0 ? finger_left_ : finger_right_) = k;
   }
+  if (finger_left_ >= 0) {
+    max_width_m_ =
+        closed_gap_m_ + 2 * std::min(robot.upper_limits()(finger_left_), robot.upper_limits()(finger_right_));
+  }
   ring_body_ = mj_name2id(model_, mjOBJ_BODY, "ring");
   const int ring_joint = mj_name2id(model_, mjOBJ_JOINT, "ring_free");
   ring_qpos_ = model_->jnt_qposadr[ring_joint];
@@ -271,6 +276,25 @@ Eigen::Isometry3d MujocoWorld::LinkPose(const std::string& link) const {
   return X;
 }
 
+MujocoWorld::RobotDynamics MujocoWorld::ComputeRobotDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  const int n = static_cast<int>(qpos_adr_.size());
+  for (int k = 0; k < n; ++k) {
+    data_->qpos[qpos_adr_[k]] = q(k);
+    data_->qvel[dof_adr_[k]] = qd(k);
+  }
+  mj_forward(model_, data_);
+  std::vector<mjtNum> full(static_cast<std::size_t>(model_->nv) * model_->nv);
+  mj_fullM(model_, full.data(), data_->qM);
+  RobotDynamics out;
+  out.M.resize(n, n);
+  out.bias.resize(n);
+  for (int i = 0; i < n; ++i) {
+    out.bias(i) = data_->qfrc_bias[dof_adr_[i]];
+    for (int j = 0; j < n; ++j) out.M(i, j) = full[static_cast<std::size_t>(dof_adr_[i]) * model_->nv + dof_adr_[j]];
+  }
+  return out;
+}
+
 double MujocoWorld::gripper_width_m() const {
   if (finger_left_ < 0) return 0.0;
   return closed_gap_m_ + data_->qpos[qpos_adr_[finger_left_]] + data_->qpos[qpos_adr_[finger_right_]];
@@ -282,7 +306,7 @@ RingState MujocoWorld::ring_state() const {
   RingState state;
   state.X_WRing.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
   state.X_WRing.linear() = Eigen::Quaterniond(p[3], p[4], p[5], p[6]).normalized().toRotationMatrix();
-  state.v_WRing = Eigen::Vector3d(v[0], v[1], v[2]);                             // of the body origin, in W
+  state.v_WRing = Eigen::Vector3d(v[0], v[1], v[2]);                           // of the body origin, in W
   state.w_WRing = state.X_WRing.linear() * Eigen::Vector3d(v[3], v[4], v[5]);  // MuJoCo: in the body frame
   return state;
 }
@@ -307,6 +331,31 @@ std::optional<SceneBody> MujocoWorld::BodyOfGeom(int geom) const {
   if (geom == floor_geom_) return SceneBody::kGround;
   if (model_->geom_bodyid[geom] != 0) return SceneBody::kRobot;
   return std::nullopt;
+}
+
+int MujocoWorld::ring_contacts() const {
+  int count = 0;
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    if (c.dist <= kTouchDistance_m &&
+        (BodyOfGeom(c.geom1) == SceneBody::kRing || BodyOfGeom(c.geom2) == SceneBody::kRing)) {
+      ++count;
+    }
+  }
+  return count;
+}
+
+std::string MujocoWorld::Warnings() const {
+  static const char* const kNames[] = {"inertia",        "contact overflow", "constraint overflow",
+                                       "vgeom overflow", "bad qpos",         "bad qvel",
+                                       "bad qacc",       "bad ctrl"};
+  static_assert(sizeof kNames / sizeof kNames[0] == mjNWARNING);
+  std::string out;
+  for (int i = 0; i < mjNWARNING; ++i) {
+    if (data_->warning[i].number == 0) continue;
+    out += (out.empty() ? "" : ", ") + std::string(kNames[i]) + " x" + std::to_string(data_->warning[i].number);
+  }
+  return out;
 }
 
 bool MujocoWorld::RingTouches(SceneBody body) const {
@@ -337,7 +386,7 @@ void MujocoWorld::Step(int steps) {
       sample = trajectory_->Sample(t_traj);
       if (finger_left_ >= 0 && trajectory_->has_gripper_commands()) {
         const double width_m = trajectory_->GripperWidthAt_m(t_traj);
-        if (std::isfinite(width_m)) gripper_command_width_m_ = width_m;
+        if (std::isfinite(width_m)) gripper_command_width_m_ = std::clamp(width_m, closed_gap_m_, max_width_m_);
       }
     }
     qdd_cmd_.setZero();

@@ -13,11 +13,18 @@
 //   - the ring: a free body in the ring frame, with the same capsules BuildRingCollisionShape makes
 //     (read back from the Bullet compound: same count, radius, chords) and the mass properties of
 //     ComputeRingMassProperties; round profile only (the others are convex hulls);
-//   - peg (cylinder), platform (box) and floor (plane) in the world body; frictions as in the scene;
+//   - peg (cylinder), platform (box) and floor (plane) in the world body; frictions as in the scene
+//     (MuJoCo takes the larger of two geoms' coefficients, Bullet their product: the same while all
+//     are 1, as in scenes/ring_toss.yaml);
 //   - options: the scene's time step and gravity, Euler (semi-implicit, as Bullet), MuJoCo's default
-//     Newton solver and pyramidal cone; contacts and the finger equality get solref = (2h, 1), the
-//     stiffest MuJoCo allows at this step: with the default 0.02 s a 40 N pinch on a 1 g ring sinks
-//     the pads ~15 mm into it.
+//     Newton solver, condim 3 (no torsional friction, as Bullet's contacts here). Contacts get
+//     solref (2h, 1), the stiffest MuJoCo allows at this step, and solimp (0.95, 0.99, 1 mm):
+//     measured on the 40 N pinch of the 1 g ring, MuJoCo's defaults (0.02 s; 0.9, 0.95) push the
+//     pads through the ring (it drops), (2h, 1) with the default solimp lets them sink 2.7 mm each
+//     into the tube (10 contact points), these 0.9 mm (4 points; Bullet 0.24 mm, 2 points). Friction
+//     cones elliptic with impratio 10 (MuJoCo's advice for grasping): the ring slips 0.02 mm in 7 s
+//     of holding, against 0.38 mm with pyramidal cones and 0.19 mm with elliptic alone (Bullet
+//     0.05 mm), at the same MuJoCo speed. The finger equality gets solref (2h, 1) too.
 //
 // The controller (MujocoWorld::Step) is PhysicsWorld's kComputedTorque law, written with MuJoCo's
 // own mass matrix and bias forces: τ = M(q)(q̈_ref + Kp e + Kd ė) + c(q, q̇) (mj_step1 computes M
@@ -43,9 +50,9 @@ namespace ringtoss::bench {
 // Throws InputError for a ring profile other than round.
 std::string BuildMjcf(const Scene& scene, const RobotModel& robot, int ring_segments);
 
-// The finger position loop of PhysicsWorld (core/physics/physics_world.cpp, not exported there).
-inline constexpr double kFingerStiffness_N_per_m = 2000.0;
-inline constexpr double kFingerDamping_Ns_per_m = 40.0;
+// The finger position loop of PhysicsWorld, so both engines close the gripper the same way.
+inline const double kFingerStiffness_N_per_m = PhysicsSettings{}.finger_stiffness_N_per_m;
+inline const double kFingerDamping_Ns_per_m = PhysicsSettings{}.finger_damping_Ns_per_m;
 
 class MujocoWorld {
  public:
@@ -81,6 +88,18 @@ class MujocoWorld {
   // Whether a contact of the current state, closer than 1e-4 m, joins the ring and `body`.
   bool RingTouches(SceneBody body) const;
   int num_contacts() const { return data_->ncon; }
+  // Contacts of the ring closer than 1e-4 m.
+  int ring_contacts() const;
+  // MuJoCo's warnings since the last reset ("" when none), e.g. "contact overflow x3".
+  std::string Warnings() const;
+
+  // The robot's joint-space mass matrix and bias forces c(q, q̇) (gravity, Coriolis) as MuJoCo
+  // computes them at (q, q̇), over the robot's q indices. Teleports the robot there (at q̇).
+  struct RobotDynamics {
+    Eigen::MatrixXd M;
+    Eigen::VectorXd bias;
+  };
+  RobotDynamics ComputeRobotDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
 
   const std::string& xml() const { return xml_; }
   const mjModel& model() const { return *model_; }
@@ -100,6 +119,7 @@ class MujocoWorld {
   int ring_body_ = -1, ring_qpos_ = -1, ring_dof_ = -1;
   int peg_geom_ = -1, platform_geom_ = -1, floor_geom_ = -1;
   double closed_gap_m_ = 0.0;
+  double max_width_m_ = 0.0;
   double gripper_command_width_m_ = 0.0;
   double finger_reference_q_ = 0.0;
   double gripper_force_N_ = 0.0;
