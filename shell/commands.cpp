@@ -9,6 +9,7 @@ CommandTable BuildCommandTable() {
   RegisterShowCommands(table);
   RegisterKinematicsCommands(table);
   RegisterPhysicsCommands(table);
+  RegisterIkCommands(table);
   return table;
 }
 

@@ -11,5 +11,6 @@ void RegisterSceneCommands(CommandTable& table);       // load, set joint(s), se
 void RegisterShowCommands(CommandTable& table);        // show ...
 void RegisterKinematicsCommands(CommandTable& table);  // fk, jacobian
 void RegisterPhysicsCommands(CommandTable& table);     // step, run, reset, state, contacts, grip, follow, ...
+void RegisterIkCommands(CommandTable& table);          // ik, diffik
 
 }  // namespace ringtoss::shell
