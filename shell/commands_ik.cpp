@@ -13,6 +13,7 @@
 #include "shell/commands.h"
 #include "shell/format.h"
 #include "shell/session.h"
+#include "shell/vector_args.h"
 
 namespace ringtoss::shell {
 namespace {
@@ -54,12 +55,8 @@ void Ik(CommandContext& c) {
   SceneState& state = c.session.RequireScene();
   const RobotModel& robot = state.robot();
   const int link = robot.GetLinkIndex(c.args.word("FRAME"));
-  const Eigen::Vector3d p_WT(c.args.number("X"), c.args.number("Y"), c.args.number("Z"));
   const bool orientation = c.args.has("ROLL");
-  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
-  if (orientation) rpy = Eigen::Vector3d(c.args.number("ROLL"), c.args.number("PITCH"), c.args.number("YAW"));
-  if (c.args.has("UNIT") && c.args.word("UNIT") == "deg") rpy *= DegToRad(1.0);
-  const Eigen::Isometry3d X_WT = MakePose(p_WT, rpy);
+  const Eigen::Isometry3d X_WT = PoseFromArgs(c.args);
 
   PoseIkOptions options;
   options.position_only = !orientation;
@@ -87,7 +84,7 @@ void Ik(CommandContext& c) {
   }
   std::ostream& out = c.session.out;
   out << "frame: " << frame << "\n"
-      << "target: " << (orientation ? PoseText(X_WT) : "xyz_m " + FixedList(p_WT) + " (position only)") << "\n"
+      << "target: " << (orientation ? PoseText(X_WT) : "xyz_m " + FixedList(Eigen::Vector3d(X_WT.translation())) + " (position only)") << "\n"
       << "reached: " << PoseText(result.X_WF) << "\n"
       << "position_error_m: " << Fixed(result.position_error_m) << "\n";
   if (orientation) out << "orientation_error_rad: " << Fixed(result.orientation_error_rad) << "\n";
@@ -107,8 +104,8 @@ void DiffIk(CommandContext& c) {
   const int link = robot.GetLinkIndex(c.args.word("FRAME"));
   const bool angular = c.args.has("WX");
   Twist V_WF = Twist::Zero();
-  V_WF.head<3>() = Eigen::Vector3d(c.args.number("VX"), c.args.number("VY"), c.args.number("VZ"));
-  if (angular) V_WF.tail<3>() = Eigen::Vector3d(c.args.number("WX"), c.args.number("WY"), c.args.number("WZ"));
+  V_WF.head<3>() = LinearVelocityFromArgs(c.args);
+  V_WF.tail<3>() = AngularVelocityFromArgs(c.args);
   DiffIkOptions options;
   options.position_only = !angular;
   const DiffIkResult result =
@@ -125,18 +122,17 @@ void DiffIk(CommandContext& c) {
   if (result.blocked_joints > 0) out << "blocked_joints: " << result.blocked_joints << " (at a position limit)\n";
 }
 
+// FRAME, then the given arguments.
+std::vector<ArgSpec> WithFrame(std::vector<ArgSpec> args) {
+  args.insert(args.begin(), {.name = "FRAME", .kind = ArgKind::kFrame});
+  return args;
+}
+
 }  // namespace
 
 void RegisterIkCommands(CommandTable& table) {
   table.Add({.name = "ik",
-             .args = {{.name = "FRAME", .kind = ArgKind::kFrame},
-                      {.name = "X", .kind = ArgKind::kNumber},
-                      {.name = "Y", .kind = ArgKind::kNumber},
-                      {.name = "Z", .kind = ArgKind::kNumber},
-                      {.name = "ROLL", .kind = ArgKind::kNumber, .optional = true, .group = "rpy"},
-                      {.name = "PITCH", .kind = ArgKind::kNumber, .optional = true, .group = "rpy"},
-                      {.name = "YAW", .kind = ArgKind::kNumber, .optional = true, .group = "rpy"},
-                      {.name = "UNIT", .kind = ArgKind::kChoice, .optional = true, .choices = {"deg", "rad"}}},
+             .args = WithFrame(PoseArgSpecs()),
              .options = {{.name = "--seed", .choices = {"current", "nominal", "random"}},
                          {.name = "--tol", .kind = ArgKind::kNumber, .value_name = "T"},
                          {.name = "--timeout-ms", .kind = ArgKind::kNumber, .value_name = "M"},
@@ -153,13 +149,7 @@ void RegisterIkCommands(CommandTable& table) {
                      "error naming the best attempt's errors, and the joints stay as they were.",
              .handler = Ik});
   table.Add({.name = "diffik",
-             .args = {{.name = "FRAME", .kind = ArgKind::kFrame},
-                      {.name = "VX", .kind = ArgKind::kNumber},
-                      {.name = "VY", .kind = ArgKind::kNumber},
-                      {.name = "VZ", .kind = ArgKind::kNumber},
-                      {.name = "WX", .kind = ArgKind::kNumber, .optional = true, .group = "w"},
-                      {.name = "WY", .kind = ArgKind::kNumber, .optional = true, .group = "w"},
-                      {.name = "WZ", .kind = ArgKind::kNumber, .optional = true, .group = "w"}},
+             .args = WithFrame(TwistArgSpecs()),
              .summary = "differential IK: joint velocities for a frame twist, at the current joints",
              .help = "Joint velocities that move FRAME's origin at VX VY VZ (m/s) and, when given, turn it at\n"
                      "WX WY WZ (rad/s), both in world coordinates (without them the rotation is free), by\n"

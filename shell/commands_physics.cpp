@@ -11,6 +11,7 @@
 #include "shell/commands.h"
 #include "shell/format.h"
 #include "shell/session.h"
+#include "shell/vector_args.h"
 
 namespace ringtoss::shell {
 namespace {
@@ -120,9 +121,8 @@ void ContactsCommand(CommandContext& c) {
 void SetRingVelocity(CommandContext& c) {
   PhysicsWorld& world = c.session.RequireWorld();
   RingState state = world.ring_state();
-  state.v_WRing = Eigen::Vector3d(c.args.number("VX"), c.args.number("VY"), c.args.number("VZ"));
-  state.w_WRing = c.args.has("WX") ? Eigen::Vector3d(c.args.number("WX"), c.args.number("WY"), c.args.number("WZ"))
-                                   : Eigen::Vector3d::Zero();
+  state.v_WRing = LinearVelocityFromArgs(c.args);
+  state.w_WRing = AngularVelocityFromArgs(c.args);
   world.SetRingState(state);
 }
 
@@ -195,6 +195,15 @@ void Follow(CommandContext& c) {
   world.FollowTrajectory(std::move(trajectory));
 }
 
+// X Y Z VX VY VZ [WX WY WZ]
+std::vector<ArgSpec> LaunchArgSpecs() {
+  std::vector<ArgSpec> args = {{.name = "X", .kind = ArgKind::kNumber},
+                               {.name = "Y", .kind = ArgKind::kNumber},
+                               {.name = "Z", .kind = ArgKind::kNumber}};
+  for (ArgSpec& arg : TwistArgSpecs()) args.push_back(std::move(arg));
+  return args;
+}
+
 std::string CrossingText(const std::optional<HeightCrossing>& crossing) {
   if (!crossing) return "none";
   return "t_s " + Fixed(crossing->t_s) + " p_m " + FixedList(crossing->p_W);
@@ -206,8 +215,8 @@ void LaunchCommand(CommandContext& c) {
   RingState start;
   start.X_WRing = world.ring_state().X_WRing;
   start.X_WRing.translation() = Eigen::Vector3d(c.args.number("X"), c.args.number("Y"), c.args.number("Z"));
-  start.v_WRing = Eigen::Vector3d(c.args.number("VX"), c.args.number("VY"), c.args.number("VZ"));
-  if (c.args.has("WX")) start.w_WRing = Eigen::Vector3d(c.args.number("WX"), c.args.number("WY"), c.args.number("WZ"));
+  start.v_WRing = LinearVelocityFromArgs(c.args);
+  start.w_WRing = AngularVelocityFromArgs(c.args);
   const double timeout_s = c.args.has("--timeout") ? c.args.number("--timeout") : kDefaultRunTimeout_s;
   const LaunchReport report = LaunchRing(world, scene, start, timeout_s);
   std::ostream& out = c.session.out;
@@ -228,15 +237,7 @@ void LaunchCommand(CommandContext& c) {
 
 void RegisterPhysicsCommands(CommandTable& table) {
   table.Add({.name = "launch ring",
-             .args = {{.name = "X", .kind = ArgKind::kNumber},
-                      {.name = "Y", .kind = ArgKind::kNumber},
-                      {.name = "Z", .kind = ArgKind::kNumber},
-                      {.name = "VX", .kind = ArgKind::kNumber},
-                      {.name = "VY", .kind = ArgKind::kNumber},
-                      {.name = "VZ", .kind = ArgKind::kNumber},
-                      {.name = "WX", .kind = ArgKind::kNumber, .optional = true, .group = "w"},
-                      {.name = "WY", .kind = ArgKind::kNumber, .optional = true, .group = "w"},
-                      {.name = "WZ", .kind = ArgKind::kNumber, .optional = true, .group = "w"}},
+             .args = LaunchArgSpecs(),
              .options = {{.name = "--timeout", .kind = ArgKind::kNumber, .value_name = "S"}},
              .summary = "throw the ring from a state, free of the gripper, and report where it lands",
              .help = std::string(
@@ -290,12 +291,7 @@ void RegisterPhysicsCommands(CommandTable& table) {
                      "step). BODY: robot, ring, peg, platform or ground.",
              .handler = ContactsCommand});
   table.Add({.name = "set ring velocity",
-             .args = {{.name = "VX", .kind = ArgKind::kNumber},
-                      {.name = "VY", .kind = ArgKind::kNumber},
-                      {.name = "VZ", .kind = ArgKind::kNumber},
-                      {.name = "WX", .kind = ArgKind::kNumber, .optional = true, .group = "w"},
-                      {.name = "WY", .kind = ArgKind::kNumber, .optional = true, .group = "w"},
-                      {.name = "WZ", .kind = ArgKind::kNumber, .optional = true, .group = "w"}},
+             .args = TwistArgSpecs(),
              .summary = "set the ring's linear (m/s) and angular (rad/s) velocity in the world",
              .help = "The angular velocity defaults to zero. Acts on the running simulation.",
              .handler = SetRingVelocity});

@@ -7,6 +7,7 @@
 #include "shell/commands.h"
 #include "shell/format.h"
 #include "shell/session.h"
+#include "shell/vector_args.h"
 
 namespace ringtoss::shell {
 namespace {
@@ -60,24 +61,6 @@ void SetJoint(CommandContext& c) {
   if (c.session.world) c.session.world->SetRobotPositions(scene.q());
 }
 
-Eigen::Isometry3d PoseFromArgs(const Args& args) {
-  const Eigen::Vector3d p(args.number("X"), args.number("Y"), args.number("Z"));
-  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
-  if (args.has("ROLL")) rpy = Eigen::Vector3d(args.number("ROLL"), args.number("PITCH"), args.number("YAW"));
-  if (args.has("UNIT") && args.word("UNIT") == "deg") rpy *= DegToRad(1.0);
-  return MakePose(p, rpy);
-}
-
-std::vector<ArgSpec> PoseArgs() {
-  return {{.name = "X", .kind = ArgKind::kNumber},
-          {.name = "Y", .kind = ArgKind::kNumber},
-          {.name = "Z", .kind = ArgKind::kNumber},
-          {.name = "ROLL", .kind = ArgKind::kNumber, .optional = true, .group = "rpy"},
-          {.name = "PITCH", .kind = ArgKind::kNumber, .optional = true, .group = "rpy"},
-          {.name = "YAW", .kind = ArgKind::kNumber, .optional = true, .group = "rpy"},
-          {.name = "UNIT", .kind = ArgKind::kChoice, .optional = true, .choices = {"deg", "rad"}}};
-}
-
 }  // namespace
 
 void RegisterSceneCommands(CommandTable& table) {
@@ -117,7 +100,7 @@ void RegisterSceneCommands(CommandTable& table) {
                           Body{"platform", &SceneState::SetPlatformPose, &PhysicsWorld::SetPlatformPose,
                                "the platform box's centre"}}) {
     table.Add({.name = std::string("set ") + body.name + " pose",
-               .args = PoseArgs(),
+               .args = PoseArgSpecs(),
                .summary = std::string("place the ") + body.name + " (world frame; m, rad or deg)",
                .help = std::string("Sets the pose of ") + body.frame +
                        " in the world frame: X Y Z in m, then\n"
