@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "core/errors.h"
+#include "core/text/number_text.h"
 
 namespace ringtoss {
 
@@ -20,22 +21,10 @@ namespace {
 constexpr double kLimitTolerance = 1e-9;
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
-std::string Fixed(double value, int decimals = 6) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
-  std::string text(buffer, result.ptr);
-  if (text.starts_with('-') && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
-  return text;
-}
 
-std::string Shortest(double value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
 
 std::string KnotName(std::size_t k, double t_s) {
-  return "knots[" + std::to_string(k) + "] (t_s " + Shortest(t_s) + ")";
+  return "knots[" + std::to_string(k) + "] (t_s " + ShortestText(t_s) + ")";
 }
 
 std::string MovableJointList(const RobotModel& robot) {
@@ -67,7 +56,7 @@ void CheckVector(const Eigen::VectorXd& v, const char* what, std::size_t k, doub
   }
   for (int j = 0; j < num_joints; ++j) {
     if (!std::isfinite(v(j))) {
-      throw InputError(KnotName(k, t_s) + ": " + what + " of " + names[j] + " must be finite, got " + Shortest(v(j)));
+      throw InputError(KnotName(k, t_s) + ": " + what + " of " + names[j] + " must be finite, got " + ShortestText(v(j)));
     }
   }
 }
@@ -104,28 +93,28 @@ std::string DescribeLimitViolation(const LimitViolation& violation, const RobotM
   const std::optional<int> index = robot.FindJoint(violation.joint_name);
   const bool prismatic = index && robot.joints()[*index].type == JointType::kPrismatic;
   const std::string unit = prismatic ? "m" : "rad";
-  const std::string at = " at t = " + Fixed(violation.t_s) + " s";
+  const std::string at = " at t = " + FixedText(violation.t_s) + " s";
   const std::string& name = violation.joint_name;
   switch (violation.kind) {
     case LimitKind::kPosition: {
       const JointLimits limits = index ? robot.joints()[*index].limits : JointLimits{};
-      std::string text = name + " position " + Fixed(violation.value) + " " + unit;
+      std::string text = name + " position " + FixedText(violation.value) + " " + unit;
       // Degrees beside radians: users often think in degrees.
-      if (!prismatic) text += " (" + Fixed(violation.value * kDegPerRad, 2) + " deg)";
-      text += " is outside its limits [" + Fixed(limits.lower) + ", " + Fixed(limits.upper) + "] " + unit;
+      if (!prismatic) text += " (" + FixedText(violation.value * kDegPerRad, 2) + " deg)";
+      text += " is outside its limits [" + FixedText(limits.lower) + ", " + FixedText(limits.upper) + "] " + unit;
       if (!prismatic) {
-        text += " (" + Fixed(limits.lower * kDegPerRad, 2) + " to " + Fixed(limits.upper * kDegPerRad, 2) + " deg)";
+        text += " (" + FixedText(limits.lower * kDegPerRad, 2) + " to " + FixedText(limits.upper * kDegPerRad, 2) + " deg)";
       }
       return text + at;
     }
     case LimitKind::kVelocity:
-      return name + " velocity " + Fixed(violation.value) + " " + unit + "/s exceeds its limit " +
-             Fixed(violation.limit) + " " + unit + "/s" + at;
+      return name + " velocity " + FixedText(violation.value) + " " + unit + "/s exceeds its limit " +
+             FixedText(violation.limit) + " " + unit + "/s" + at;
     case LimitKind::kAcceleration:
-      return name + " acceleration " + Fixed(violation.value) + " " + unit + "/s^2 exceeds its limit " +
-             Fixed(violation.limit) + " " + unit + "/s^2" + at;
+      return name + " acceleration " + FixedText(violation.value) + " " + unit + "/s^2 exceeds its limit " +
+             FixedText(violation.limit) + " " + unit + "/s^2" + at;
     case LimitKind::kVelocityStep:
-      return name + " velocity " + Fixed(violation.value) + " " + unit + "/s" + at +
+      return name + " velocity " + FixedText(violation.value) + " " + unit + "/s" + at +
              " (an end knot) steps to the zero velocity of the hold beside it; end knots need zero velocity";
   }
   return name + " limit violation" + at;
@@ -152,7 +141,7 @@ JointTrajectory::JointTrajectory(const RobotModel& robot, std::vector<std::strin
     if (!std::isfinite(knot.t_s)) throw InputError("knots[" + std::to_string(k) + "]: t_s must be finite");
     if (k > 0 && !(knot.t_s > knots_[k - 1].t_s)) {
       throw InputError(KnotName(k, knot.t_s) + ": t_s must be after the previous knot's " +
-                       Shortest(knots_[k - 1].t_s));
+                       ShortestText(knots_[k - 1].t_s));
     }
     CheckVector(knot.q, "q", k, knot.t_s, n, joint_names_);
     if ((knot.qd.size() > 0) != with_qd || (knot.qdd.size() > 0) != with_qdd) {
@@ -164,7 +153,7 @@ JointTrajectory::JointTrajectory(const RobotModel& robot, std::vector<std::strin
     if (with_qdd) CheckVector(knot.qdd, "qdd", k, knot.t_s, n, joint_names_);
     if (!std::isnan(knot.gripper_width_m) && !(std::isfinite(knot.gripper_width_m) && knot.gripper_width_m >= 0.0)) {
       throw InputError(KnotName(k, knot.t_s) + ": gripper_width_m must be >= 0 (or NaN for no command), got " +
-                       Shortest(knot.gripper_width_m));
+                       ShortestText(knot.gripper_width_m));
     }
     if (!IsValidPhaseLabel(knot.phase)) {
       throw InputError(KnotName(k, knot.t_s) + ": phase \"" + knot.phase +
@@ -297,7 +286,7 @@ JointSample JointTrajectory::Sample(double t_s) const {
 
 std::optional<LimitViolation> JointTrajectory::CheckLimits(const RobotModel& robot, double step_s) const {
   if (!(step_s > 0.0) || !std::isfinite(step_s)) {
-    throw InputError("trajectory limit check step must be > 0 s, got " + Shortest(step_s));
+    throw InputError("trajectory limit check step must be > 0 s, got " + ShortestText(step_s));
   }
   std::vector<JointLimits> limits;
   for (const std::string& name : joint_names_) limits.push_back(MovableJoint(robot, name).limits);

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/text/number_text.h"
 
 namespace ringtoss {
 
@@ -34,20 +35,7 @@ constexpr int kDecimals = 9;
 // Grid sample times this close to a knot give way to the knot (and bound the period from below).
 constexpr double kMinSpacing_s = 1e-6;
 
-// Fixed notation; "-0.000000000" becomes "0.000000000" so output does not depend on rounding noise.
-std::string Fixed(double value, int decimals = kDecimals) {
-  char buffer[400];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
-  std::string text(buffer, result.ptr);
-  if (text.starts_with('-') && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
-  return text;
-}
 
-std::string Shortest(double value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
 
 std::string Trim(std::string_view text) {
   const auto first = text.find_first_not_of(" \t");
@@ -281,16 +269,16 @@ class CsvParser {
     const Joint& model_joint = robot_.joints()[joint.joint_index];
     const JointLimits& limits = model_joint.limits;
     if (q >= limits.lower - kLimitTolerance && q <= limits.upper + kLimitTolerance) return;
-    const auto fixed6 = [](double v) { return Fixed(v, 6); };
+    const auto fixed6 = [](double v) { return FixedText(v, 6); };
     if (model_joint.type == JointType::kPrismatic) {
       FailAt(c, columns_[c].name, cell + " m is outside " + joint.name + "'s limits [" + fixed6(limits.lower) + ", " +
                                       fixed6(limits.upper) + "] m");
     }
     // Degrees beside radians: users often think in degrees.
     FailAt(c, columns_[c].name,
-           cell + " rad (" + Fixed(q * kDegPerRad, 2) + " deg) is outside " + joint.name + "'s limits [" +
-               fixed6(limits.lower) + ", " + fixed6(limits.upper) + "] rad (" + Fixed(limits.lower * kDegPerRad, 2) +
-               " to " + Fixed(limits.upper * kDegPerRad, 2) + " deg)");
+           cell + " rad (" + FixedText(q * kDegPerRad, 2) + " deg) is outside " + joint.name + "'s limits [" +
+               fixed6(limits.lower) + ", " + fixed6(limits.upper) + "] rad (" + FixedText(limits.lower * kDegPerRad, 2) +
+               " to " + FixedText(limits.upper * kDegPerRad, 2) + " deg)");
   }
 
   TrajectoryKnot ParseRow(std::string_view line, int header_line, const TrajectoryKnot* previous,
@@ -312,7 +300,7 @@ class CsvParser {
         case ColumnKind::kTime:
           knot.t_s = Number(c, cell);
           if (previous && !(knot.t_s > previous->t_s)) {
-            FailAt(c, column.name, cell + " is not after the previous row's " + Shortest(previous->t_s) + " (line " +
+            FailAt(c, column.name, cell + " is not after the previous row's " + ShortestText(previous->t_s) + " (line " +
                                        std::to_string(previous_line) + "); times must strictly increase");
           }
           break;
@@ -356,7 +344,7 @@ struct SampleTime {
 
 std::vector<SampleTime> SampleTimes(const JointTrajectory& trajectory, double sample_period_s) {
   if (!std::isfinite(sample_period_s) || !(sample_period_s >= kMinSpacing_s)) {
-    throw InputError("the sample period must be >= 1e-06 s, got " + Shortest(sample_period_s));
+    throw InputError("the sample period must be >= 1e-06 s, got " + ShortestText(sample_period_s));
   }
   const std::vector<TrajectoryKnot>& knots = trajectory.knots();
   const double t0 = trajectory.start_time_s();
@@ -374,8 +362,8 @@ std::vector<SampleTime> SampleTimes(const JointTrajectory& trajectory, double sa
   }
   // Knots closer than the written precision would read back as non-increasing times.
   for (std::size_t i = 1; i < times.size(); ++i) {
-    if (Fixed(times[i].t_s) == Fixed(times[i - 1].t_s)) {
-      throw InputError("knots at t_s " + Shortest(times[i - 1].t_s) + " and " + Shortest(times[i].t_s) +
+    if (FixedText(times[i].t_s, kDecimals) == FixedText(times[i - 1].t_s, kDecimals)) {
+      throw InputError("knots at t_s " + ShortestText(times[i - 1].t_s) + " and " + ShortestText(times[i].t_s) +
                        " are closer than the written precision (1e-9 s)");
     }
   }
@@ -420,7 +408,7 @@ std::string JsonArray(const Eigen::VectorXd& values) {
   std::string out = "[";
   for (Eigen::Index i = 0; i < values.size(); ++i) {
     if (i > 0) out += ", ";
-    out += Fixed(values(i));
+    out += FixedText(values(i), kDecimals);
   }
   return out + "]";
 }
@@ -454,7 +442,7 @@ std::string FormatTrajectoryCsv(const JointTrajectory& trajectory, const std::st
   out += "# ringtoss joint trajectory (format: docs/trajectory-csv.md)\n";
   if (!scene_name.empty()) out += "# scene: " + scene_name + "\n";
   out += "# knots: " + std::to_string(trajectory.knots().size()) + ", " +
-         TrajectoryInterpolationName(trajectory.interpolation()) + "; sampled every " + Shortest(sample_period_s) +
+         TrajectoryInterpolationName(trajectory.interpolation()) + "; sampled every " + ShortestText(sample_period_s) +
          " s and at every knot\n";
   out += "# units: time_s s, *_pos rad or m, *_vel rad/s or m/s, *_acc rad/s^2 or m/s^2, gripper_width_m m\n";
   out += "time_s";
@@ -465,7 +453,7 @@ std::string FormatTrajectoryCsv(const JointTrajectory& trajectory, const std::st
 
   for (const SampleTime& time : times) {
     const JointSample s = trajectory.Sample(time.t_s);
-    out += Fixed(time.t_s);
+    out += FixedText(time.t_s, kDecimals);
     if (with_phase) {
       out += ',';
       if (time.knot) out += time.knot->phase;
@@ -473,12 +461,12 @@ std::string FormatTrajectoryCsv(const JointTrajectory& trajectory, const std::st
     for (int j = 0; j < trajectory.num_joints(); ++j) {
       for (const double value : {s.q(j), s.qd(j), s.qdd(j)}) {
         out += ',';
-        out += Fixed(value);
+        out += FixedText(value, kDecimals);
       }
     }
     if (with_gripper) {
       out += ",";
-      if (time.knot && !std::isnan(time.knot->gripper_width_m)) out += Fixed(time.knot->gripper_width_m);
+      if (time.knot && !std::isnan(time.knot->gripper_width_m)) out += FixedText(time.knot->gripper_width_m, kDecimals);
     }
     out += "\n";
   }
