@@ -4,6 +4,7 @@
 // differences of position and velocity; continuity at knots; holds before and after; limit
 // checks find constructed violations at their analytic times.
 
+#include "tests/unit/trajectory_test_helpers.h"
 #include "core/trajectory/joint_trajectory.h"
 
 #include <gtest/gtest.h>
@@ -35,21 +36,8 @@ const RobotModel& Robot() {
   return loaded.robot;
 }
 
-VectorXd Vec(std::initializer_list<double> values) {
-  VectorXd v(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index i = 0;
-  for (double x : values) v(i++) = x;
-  return v;
-}
-
-TrajectoryKnot Knot(double t_s, VectorXd q, VectorXd qd = {}, VectorXd qdd = {}) {
-  TrajectoryKnot knot;
-  knot.t_s = t_s;
-  knot.q = std::move(q);
-  knot.qd = std::move(qd);
-  knot.qdd = std::move(qdd);
-  return knot;
-}
+using test::Knot;
+using test::Vec;
 
 // A polynomial c0 + c1 t + ... and its first two derivatives.
 struct Poly {

@@ -2,6 +2,7 @@
 // small file worked out by hand, JSON shape and escaping, every reader error at its line and
 // column (files in a temp dir), and the example trajectories in tests/golden/include/.
 
+#include "tests/unit/trajectory_test_helpers.h"
 #include "core/trajectory/trajectory_csv.h"
 
 #include <gtest/gtest.h>
@@ -38,21 +39,8 @@ const LoadedScene& DefaultScene() {
 }
 const RobotModel& Robot() { return DefaultScene().robot; }
 
-VectorXd Vec(std::initializer_list<double> values) {
-  VectorXd v(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index i = 0;
-  for (double x : values) v(i++) = x;
-  return v;
-}
-
-TrajectoryKnot Knot(double t_s, VectorXd q, VectorXd qd = {}, VectorXd qdd = {}) {
-  TrajectoryKnot knot;
-  knot.t_s = t_s;
-  knot.q = std::move(q);
-  knot.qd = std::move(qd);
-  knot.qdd = std::move(qdd);
-  return knot;
-}
+using test::Knot;
+using test::Vec;
 
 std::string ReadFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
