@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/common/arm_only_urdf.h"
 #include "core/dynamics/inverse_dynamics.h"
 #include "core/model/robot_model.h"
 
@@ -55,22 +56,8 @@ constexpr const char* kUrdfPath = RINGTOSS_SOURCE_DIR "/scenes/models/iiwa14_wsg
 constexpr int kPoolSize = 256;
 constexpr double kGravity = -9.81;
 
-std::string ReadFile(const char* path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// The URDF without the finger joints and links (four consecutive elements).
-std::string ArmOnlyUrdf(const std::string& urdf) {
-  const std::size_t begin = urdf.find("<joint name=\"wsg_finger_left_joint\"");
-  const std::size_t right_link = urdf.find("<link name=\"wsg_finger_right\">");
-  const std::string close = "</link>";
-  const std::size_t end = urdf.find(close, right_link);
-  if (begin == std::string::npos || right_link == std::string::npos || end == std::string::npos) return urdf;
-  return urdf.substr(0, begin) + urdf.substr(end + close.size());
-}
+using test::ArmOnlyUrdf;
+using test::ReadFile;
 
 struct State {
   VectorXd q, qd, qdd;

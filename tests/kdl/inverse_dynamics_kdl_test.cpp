@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/common/arm_only_urdf.h"
 #include "core/dynamics/inverse_dynamics.h"
 #include "core/model/robot_model.h"
 
@@ -43,23 +44,8 @@ constexpr int kSamples = 1000;
 constexpr double kToleranceNm = 1e-9;
 constexpr double kGravity = -9.81;
 
-std::string ReadFile(const char* path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// The URDF without the finger joints and links (four consecutive elements, left joint first).
-std::string ArmOnlyUrdf(const std::string& urdf) {
-  const std::size_t begin = urdf.find("<joint name=\"wsg_finger_left_joint\"");
-  const std::size_t right_link = urdf.find("<link name=\"wsg_finger_right\">");
-  if (begin == std::string::npos || right_link == std::string::npos || right_link < begin) return "";
-  const std::string close = "</link>";
-  const std::size_t end = urdf.find(close, right_link);
-  if (end == std::string::npos) return "";
-  return urdf.substr(0, begin) + urdf.substr(end + close.size());
-}
+using test::ArmOnlyUrdf;
+using test::ReadFile;
 
 std::string Sci(double value) {
   std::ostringstream out;
