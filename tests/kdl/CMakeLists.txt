@@ -8,17 +8,17 @@ if(NOT RINGTOSS_KDL_PARSER_LIBRARY OR NOT RINGTOSS_KDL_PARSER_INCLUDE_DIR)
   message(FATAL_ERROR "kdl_parser not found (Debian package libkdl-parser-dev)")
 endif()
 
-add_executable(kdl_crosscheck_test kdl_crosscheck_test.cpp)
-target_include_directories(kdl_crosscheck_test SYSTEM PRIVATE ${RINGTOSS_KDL_PARSER_INCLUDE_DIR})
-target_link_libraries(kdl_crosscheck_test
-  PRIVATE ringtoss_core ${RINGTOSS_KDL_PARSER_LIBRARY} PkgConfig::OROCOS_KDL GTest::gtest_main)
-target_compile_definitions(kdl_crosscheck_test PRIVATE RINGTOSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(kdl_crosscheck_test DISCOVERY_TIMEOUT 60)
+# One GoogleTest executable per cross-check, linked against core, KDL and kdl_parser.
+function(ringtoss_kdl_test name)
+  add_executable(${name} ${name}.cpp)
+  target_include_directories(${name} SYSTEM PRIVATE ${RINGTOSS_KDL_PARSER_INCLUDE_DIR})
+  target_link_libraries(${name}
+    PRIVATE ringtoss_core ${RINGTOSS_KDL_PARSER_LIBRARY} PkgConfig::OROCOS_KDL GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE RINGTOSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
 
+# Forward kinematics and Jacobians against KDL at random configurations.
+ringtoss_kdl_test(kdl_crosscheck_test)
 # Inverse dynamics and mass matrix against KDL's RNE solvers and ChainDynParam.
-add_executable(inverse_dynamics_kdl_test inverse_dynamics_kdl_test.cpp)
-target_include_directories(inverse_dynamics_kdl_test SYSTEM PRIVATE ${RINGTOSS_KDL_PARSER_INCLUDE_DIR})
-target_link_libraries(inverse_dynamics_kdl_test
-  PRIVATE ringtoss_core ${RINGTOSS_KDL_PARSER_LIBRARY} PkgConfig::OROCOS_KDL GTest::gtest_main)
-target_compile_definitions(inverse_dynamics_kdl_test PRIVATE RINGTOSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(inverse_dynamics_kdl_test DISCOVERY_TIMEOUT 60)
+ringtoss_kdl_test(inverse_dynamics_kdl_test)
