@@ -50,4 +50,11 @@ class LimitError : public InputError {
   using InputError::InputError;
 };
 
+// A plan that cannot be made as asked: a pose IK cannot reach, a limit the motion would break,
+// a release that is not above its goal. The message names what and by how much.
+class PlanError : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace ringtoss

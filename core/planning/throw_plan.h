@@ -1,0 +1,110 @@
+#pragma once
+// What a throw planner produces: the arm's joint trajectory from rest at the throw's start to the
+// release instant, and the ring's planned state at release. Shared by the circular strategy
+// (circular_throw.h) and the sampled strategy (sampled_throw.h); the workflow (toss_plan.h) puts
+// it between the pre-throw and the follow-through. World frame W, SI units.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/ik/pose_ik.h"
+#include "core/model/robot_model.h"
+#include "core/scene/scene.h"
+#include "core/trajectory/joint_trajectory.h"
+
+namespace ringtoss {
+
+enum class ThrowStrategy { kCircular, kSampled };
+const char* ThrowStrategyName(ThrowStrategy strategy);
+// "circular" | "sampled"; throws InputError otherwise.
+ThrowStrategy ParseThrowStrategy(const std::string& name);
+
+// Which way the gripper holds the ring along the throw (the study's Fig. 5): pushing (the gripper
+// behind the ring, which flies away from the pads' tips) or slinging (the gripper ahead, the ring
+// trailing; the study found it slides out sooner, and the hand is in the ring's way).
+enum class GraspStyle { kPush, kSling };
+const char* GraspStyleName(GraspStyle style);
+GraspStyle ParseGraspStyle(const std::string& name);  // "push" | "sling"; InputError otherwise
+
+// Everything a throw planner needs to know.
+struct ThrowContext {
+  const RobotModel* robot = nullptr;
+  const Scene* scene = nullptr;
+  // The ring's frame (centre, z along its axis) fixed in the hand while grasped: IK on this frame
+  // places the ring itself, not the gripper.
+  IkFrame ring_in_hand;
+  // The robot's configuration when the throw planning starts (the lifted grasp; every joint,
+  // fingers closed on the ring). Seeds IK; joints outside the arm keep their values.
+  Eigen::VectorXd q_seed;
+  // Movable joints the planner may move (the arm: iiwa_joint_1..7), as indices into q.
+  std::vector<int> arm_q_indices;
+  // Where the ring's centre should pass: the centre of the peg's top face.
+  Eigen::Vector3d p_goal_W = Eigen::Vector3d::Zero();
+  double time_step_s = 0.001;  // the simulator's step, for the discrete-flight correction
+  GraspStyle grasp_style = GraspStyle::kPush;
+};
+
+// The circle the ring's centre travels in the circular strategy.
+struct ThrowCircle {
+  std::string joint_name;                                // the joint that turns
+  Eigen::Vector3d axis_point_W = Eigen::Vector3d::Zero();  // a point on the joint's axis
+  Eigen::Vector3d axis_W = Eigen::Vector3d::UnitZ();       // unit; positive joint rate turns about +axis
+  Eigen::Vector3d centre_W = Eigen::Vector3d::Zero();      // the circle's centre (on the axis)
+  double radius_m = 0.0;                                   // of the ring centre's path
+  double travel_rad = 0.0;                                 // joint travel from throw start to release (> 0)
+  double joint_rate_rad_s = 0.0;                           // signed joint velocity at release
+  double joint_acceleration_rad_s2 = 0.0;                  // signed, constant over the throw
+  double constant_velocity_duration_s = 0.0;               // T_cv = travel / |rate|
+  double constant_acceleration_duration_s = 0.0;           // T_ca = 2 T_cv (the throw's duration)
+  Eigen::Vector3d p_release_W = Eigen::Vector3d::Zero();   // ring centre at release (tangent point)
+  Eigen::Vector3d tangent_W = Eigen::Vector3d::Zero();     // unit, the ring centre's direction of motion
+  // Horizontal distance from the tangent line to the goal (0 up to roundoff: the tangent passes
+  // through the goal) and along it from the release point to the goal.
+  double tangent_miss_m = 0.0;
+  double tangent_length_m = 0.0;
+};
+
+// The sampled strategy's bookkeeping (the study's Algorithm 1 reported 0 of 28).
+struct SampledThrowStats {
+  int samples = 0;            // release positions drawn
+  int ik_failures = 0;        // release or pre-release pose unreachable
+  int optimizations = 0;      // trajectory optimisations started ("tries")
+  int successes = 0;          // optimisations that met every constraint
+  double best_violation = 0;  // largest constraint violation of the best optimisation (0 on success)
+  std::string last_failure;   // why the last try failed, one line
+};
+
+struct ThrowPlan {
+  ThrowStrategy strategy = ThrowStrategy::kCircular;
+  GraspStyle grasp_style = GraspStyle::kPush;
+  // The arm joints the trajectory commands, and its knots: t = 0 at rest at the throw's start, the
+  // last knot at the release instant (t = duration_s) with the release joint velocity. Every knot
+  // carries q, qd and qdd (quintic Hermite between knots).
+  std::vector<std::string> joint_names;
+  std::vector<TrajectoryKnot> knots;
+  double duration_s = 0.0;
+  Eigen::VectorXd q_start;    // every movable joint, at the throw's start (at rest)
+  Eigen::VectorXd q_release;  // every movable joint, at release
+  Eigen::VectorXd qd_release; // every movable joint, at release (0 off the arm)
+  // The ring's planned state at release: pose, velocity of its centre, angular velocity.
+  Eigen::Isometry3d X_WRing_release = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d v_release_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w_release_W = Eigen::Vector3d::Zero();
+  double flight_time_s = 0.0;  // planned, release to the goal's height
+  std::optional<ThrowCircle> circle;         // circular strategy
+  std::optional<SampledThrowStats> sampled;  // sampled strategy
+};
+
+// The ring frame's spatial velocity at (q, qd): linear velocity of its origin and angular velocity.
+struct FrameVelocity {
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w_W = Eigen::Vector3d::Zero();
+};
+FrameVelocity RingVelocityInHand(const ThrowContext& context, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+// X_WRing at q for the ring held in the hand.
+Eigen::Isometry3d RingPoseInHand(const ThrowContext& context, const Eigen::VectorXd& q);
+
+}  // namespace ringtoss
