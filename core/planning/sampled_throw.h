@@ -15,7 +15,11 @@ namespace ringtoss {
 struct SampledThrowOptions {
   int max_tries = 28;            // trajectory optimisations at most (the study's count)
   int max_samples = 500;         // release positions drawn at most
-  double flight_time_s = 0.45;   // T of the release velocity v0 = (p_goal − p_r)/T − ½ g T
+  // T of the release velocity v0 = (p_goal − p_r)/T − ½ g T. 0.36 s: near a level release over
+  // the release region (level T = 0.30–0.39 s for heights 0.70–1.00 m above a 0.25 m peg top); at
+  // 0.45 s the ring must leave rising at 0.3–1 m/s, which the iiwa's elbow (1.31 rad/s) cannot give
+  // the level-held ring in 98 % of the region (sampled_throw.cpp).
+  double flight_time_s = 0.36;
   double prerelease_step_s = 0.01;  // p_r' = p_r − 0.01 v_r (the study's pre-release)
   double extrapolation_k = 20.0;    // q_0 = q_r − k (q_r − q_r'); the guess lasts 0.01 k s
   std::uint64_t rng_seed = 1;
