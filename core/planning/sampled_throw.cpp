@@ -2,8 +2,12 @@
 //
 // Per sample:
 //   1. p_r uniform (by area and height) in the release region: an annulus sector about the robot
-//      base's vertical axis, radius 0.45–0.75 m, height 0.70–1.10 m above the base, azimuth within
-//      ±60° of the goal's azimuth (the peg's side, where the arm reaches with the gripper level).
+//      base's vertical axis, radius 0.50–0.75 m, height 0.70–1.00 m above the base, azimuth within
+//      ±30° of the goal's azimuth: between the base and a peg like the default one, where the arm
+//      holds the ring level with the gripper pointing out (push). Chosen from a scan of the default
+//      scene: closer in, the throw is too fast for the joints; higher or wider, the level ring's
+//      release pose is mostly out of reach. A sling throw toward such a peg would need the hand
+//      beyond the release point (out of reach); it suits goals nearer the base than the region.
 //   2. v_r for flight time T to the goal with the discrete-flight correction (−½ g h).
 //   3. Ring release pose: axis vertical (same sense as the ring's axis at q_seed: the torus is
 //      symmetric, and this spares the wrist half a turn), ring +x = −v̂_horizontal for push (the
@@ -31,7 +35,11 @@
 //   8. Independent verification of the result: CheckLimits, the ring frame's FK at the end against
 //      the release pose (1e-4 m, 1e-3 rad) and its velocity against v_r (1e-3 m/s), both from
 //      JointTrajectory::Sample at the end time.
-// The first verified optimisation is returned (as Algorithm 1 does). Not checked: collisions of
+// The first verified optimisation is returned (as Algorithm 1 does). Stats: samples counts every
+// draw (also those too close to the goal horizontally, which go no further); ik_failures counts
+// unreachable release or pre-release poses and release twists the joints cannot give (singular or
+// over a velocity limit); best_violation is the smallest, over the optimisations, of the largest
+// relative excess over a limit (0.05: 5 % over kLimitMargin of a limit; 0 on success). Not checked: collisions of
 // the arm with itself, the platform or the peg (the study's Algorithm 1 did not either).
 // Deterministic for a given seed unless the wall budget runs out (IK attempts and NLopt
 // evaluations are bounded by counts; the budget only cuts a search short).
@@ -74,7 +82,7 @@ constexpr double kRegionHalfAngle_rad = std::numbers::pi / 6.0;
 constexpr double kMinHorizontalReach_m = 0.05;
 
 constexpr int kInteriorKnots = 2;
-constexpr int kSamplesPerSegment = 16;  // limit checks inside each segment (interior points)
+constexpr int kSamplesPerSegment = 12;  // limit checks inside each segment (interior points)
 constexpr double kLimitMargin = 0.98;   // fraction of each velocity/acceleration limit the optimiser uses
 constexpr double kPositionMargin_rad = 1e-3;
 constexpr double kMinDuration_s = 0.05;
@@ -585,8 +593,8 @@ ThrowPlan PlanSampledThrow(const ThrowContext& context, const SampledThrowOption
     nlopt_add_inequality_mconstraint(handle.opt, static_cast<unsigned>(problem.num_constraints()), &NloptConstraints,
                                      const_cast<ThrowTrajectoryProblem*>(&problem), tol.data());
     nlopt_set_maxeval(handle.opt, kMaxOptimizerEvaluations);
-    nlopt_set_ftol_rel(handle.opt, 1e-8);
-    nlopt_set_xtol_rel(handle.opt, 1e-8);
+    nlopt_set_ftol_rel(handle.opt, 1e-6);
+    nlopt_set_xtol_rel(handle.opt, 1e-6);
     nlopt_set_maxtime(handle.opt, std::max(RemainingMs(deadline), 1.0) / 1000.0);
     std::vector<double> x = problem.InitialGuess(0.02 * options.extrapolation_k);
     double cost = 0.0;

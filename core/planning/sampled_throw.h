@@ -15,10 +15,11 @@ namespace ringtoss {
 struct SampledThrowOptions {
   int max_tries = 28;            // trajectory optimisations at most (the study's count)
   int max_samples = 500;         // release positions drawn at most
-  // T of the release velocity v0 = (p_goal − p_r)/T − ½ g T. 0.36 s: near a level release over
-  // the release region (level T = 0.30–0.39 s for heights 0.70–1.00 m above a 0.25 m peg top); at
-  // 0.45 s the ring must leave rising at 0.3–1 m/s, which the iiwa's elbow (1.31 rad/s) cannot give
-  // the level-held ring in 98 % of the region (sampled_throw.cpp).
+  // T of the release velocity v0 = (p_goal − p_r)/T − ½ g T. 0.36 s: close to a level release
+  // from the release region (level T = 0.30–0.39 s from 0.70–1.00 m down to the 0.25 m peg top).
+  // At 0.45 s the ring must leave rising at 0.5–1.2 m/s: in the default scene none of 5000 samples
+  // (10 seeds) had a reachable release pose whose release joint velocity kept the limits (mostly
+  // the elbow's 1.31 rad/s); at 0.36 s 20 of 20 seeds succeeded at their first optimisation.
   double flight_time_s = 0.36;
   double prerelease_step_s = 0.01;  // p_r' = p_r − 0.01 v_r (the study's pre-release)
   double extrapolation_k = 20.0;    // q_0 = q_r − k (q_r − q_r'); the guess lasts 0.01 k s
