@@ -55,7 +55,6 @@
 #include <numbers>
 #include <random>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -63,6 +62,7 @@
 
 #include "core/errors.h"
 #include "core/kinematics/kinematics.h"
+#include "core/text/number_text.h"
 
 namespace ringtoss {
 namespace {
@@ -390,13 +390,7 @@ struct NloptHandle {
   NloptHandle& operator=(const NloptHandle&) = delete;
 };
 
-std::string Fixed(double value, int digits = 3) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(digits);
-  out << value;
-  return out.str();
-}
+std::string Fixed(double value, int digits = 3) { return FixedText(value, digits); }
 
 double RemainingMs(Clock::time_point deadline) {
   return std::chrono::duration<double, std::milli>(deadline - Clock::now()).count();
