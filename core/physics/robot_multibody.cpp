@@ -43,6 +43,22 @@ std::unique_ptr<btCollisionShape> MakeShape(const CollisionShape& shape) {
   return out;
 }
 
+// A joint limit that sits out steps in which its joint is within kLimitSlack_m of the limit or
+// inside it. Bullet 3.24 builds a row (two O(dofs) passes over the multibody) for a joint exactly at
+// its limit even when nothing pushes it there: the open fingers rest exactly at their upper limit,
+// and those two rows were ~20 % of a free-flight step. Beyond the slack it is Bullet's limit.
+constexpr double kLimitSlack = 1e-9;  // rad or m
+class SlackJointLimit : public btMultiBodyJointLimitConstraint {
+ public:
+  using btMultiBodyJointLimitConstraint::btMultiBodyJointLimitConstraint;
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    const double q = m_bodyA->getJointPos(m_linkA);
+    if (q - m_lowerBound > -kLimitSlack && m_upperBound - q > -kLimitSlack) return;
+    btMultiBodyJointLimitConstraint::createConstraintRows(rows, data, info);
+  }
+};
+
 }  // namespace
 
 RobotMultibody::RobotMultibody(const RobotModel& model, const Eigen::Isometry3d& X_WBase,
@@ -162,7 +178,7 @@ RobotMultibody::RobotMultibody(const RobotModel& model, const Eigen::Isometry3d&
   for (int k = 0; k < num_bodies; ++k) {
     const Joint& joint = model.joints()[model.movable_joints()[k]];
     if (joint.type == JointType::kContinuous) continue;
-    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(multibody_.get(), k, joint.limits.lower,
+    auto limit = std::make_unique<SlackJointLimit>(multibody_.get(), k, joint.limits.lower,
                                                                    joint.limits.upper);
     world_.addMultiBodyConstraint(limit.get());
     limits_.push_back(std::move(limit));
