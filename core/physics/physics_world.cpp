@@ -13,6 +13,7 @@
 #include "core/dynamics/inverse_dynamics.h"
 #include "core/kinematics/kinematics.h"
 #include "core/physics/bullet_convert.h"
+#include "core/physics/direct_contact_solver.h"
 #include "core/physics/ring_shape.h"
 #include "core/physics/robot_multibody.h"
 
@@ -129,7 +130,7 @@ struct PhysicsWorld::Impl {
   btDefaultCollisionConfiguration collision_configuration;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
 
   std::unique_ptr<RobotMultibody> robot;
@@ -202,7 +203,14 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const RobotModel& robot, const Ei
   if (q.size() != robot.num_positions() || !q.allFinite()) throw InputError("robot positions must be finite, one per joint");
   Impl& s = *impl_;
   s.dispatcher = std::make_unique<btCollisionDispatcher>(&s.collision_configuration);
-  s.world = std::make_unique<btMultiBodyDynamicsWorld>(s.dispatcher.get(), &s.broadphase, &s.solver,
+  // Up to 64 rows the direct solve costs less than Gauss-Seidel's iterations on this grasp.
+  constexpr int kMaxDirectRows = 64;
+  if (settings.direct_contact_solver) {
+    s.solver = std::make_unique<DirectContactSolver>(kMaxDirectRows);
+  } else {
+    s.solver = std::make_unique<btMultiBodyConstraintSolver>();
+  }
+  s.world = std::make_unique<btMultiBodyDynamicsWorld>(s.dispatcher.get(), &s.broadphase, s.solver.get(),
                                                        &s.collision_configuration);
   s.world->setGravity(ToBt(scene.gravity_W));
   s.world->getDispatchInfo().m_deterministicOverlappingPairs = true;

@@ -45,6 +45,11 @@ struct PhysicsSettings {
   // The solver stops early once the residual is below this (Bullet's default 0 runs every iteration).
   double residual_threshold = 1e-7;
   int ring_segments = 16;
+  // Opt-in: solve islands where the robot touches something with a direct (pivoting) solver
+  // (DirectContactSolver): exact for the squeezed ring (no pad sinking, ~3x faster holding) but,
+  // with one contact point per pad and no torsional friction, the held ring swings about the pinch
+  // (4.3 deg in the bench's follow, against 0.6 deg with Gauss-Seidel's under-converged damping).
+  bool direct_contact_solver = false;
   ControlMode control = ControlMode::kComputedTorque;
   // Computed torque: natural frequency and damping ratio of the joint error dynamics.
   double control_frequency_rad_s = 60.0;

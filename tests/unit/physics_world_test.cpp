@@ -120,6 +120,30 @@ TEST_F(PhysicsWorldTest, ClosedGripperHoldsTheRingAgainstGravity) {
   EXPECT_FALSE(world->RingTouches(SceneBody::kGround));
 }
 
+TEST_F(PhysicsWorldTest, DirectContactSolverHoldsTheRingWithoutSinking) {
+  const RobotModel& robot = state_.robot();
+  const Eigen::VectorXd q = GraspPose(state_);
+  state_.SetPositions(q);
+  PhysicsSettings settings;
+  settings.direct_contact_solver = true;
+  PhysicsWorld world(state_.scene(), robot, state_.q(), settings);
+  world.SetRingPose(RingPoseBetweenPads(robot, q, state_.scene().robot.X_WBase, state_.scene().ring));
+  world.CloseGripper();
+  world.Step(700);
+  const int hand = robot.GetLinkIndex("wsg_body");
+  auto ring_in_hand = [&]() -> Eigen::Vector3d {
+    return (world.LinkPose(hand).inverse() * world.ring_state().X_WRing).translation();
+  };
+  const Eigen::Vector3d before = ring_in_hand();
+  world.Step(2000);
+  EXPECT_LT((ring_in_hand() - before).norm(), 1e-4);
+  EXPECT_NEAR(world.gripper_force_N(), 40.0, 1e-6);
+  // Exact contact impulses: the pads stand on the 60 mm tube instead of sinking ~0.5 mm into it.
+  EXPECT_NEAR(world.gripper_width_m(), 2 * state_.scene().ring.minor_radius_m, 1e-4);
+  EXPECT_NEAR(world.q()(7), world.q()(8), 1e-6);
+  EXPECT_FALSE(world.RingTouches(SceneBody::kGround));
+}
+
 TEST_F(PhysicsWorldTest, FingersStaySymmetric) {
   const Eigen::VectorXd q = GraspPose(state_);
   state_.SetPositions(q);

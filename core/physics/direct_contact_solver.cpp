@@ -1,0 +1,144 @@
+#include "core/physics/direct_contact_solver.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+
+
+namespace ringtoss {
+
+DirectContactSolver::DirectContactSolver(int max_direct_rows)
+    : btMultiBodyMLCPConstraintSolver(&dantzig_), max_direct_rows_(max_direct_rows) {}
+
+bool DirectContactSolver::DirectApplies() const {
+  const int rows = m_allConstraintPtrArray.size() + m_multiBodyAllConstraintPtrArray.size();
+  // The direct solve has no rolling or torsional friction rows (neither has Bullet's MLCP).
+  return m_multiBodyNormalContactConstraints.size() > 0 && rows <= max_direct_rows_ &&
+         m_multiBodyTorsionalFrictionContactConstraints.size() == 0 &&
+         m_multiBodySpinningFrictionContactConstraints.size() == 0 &&
+         m_tmpSolverContactRollingFrictionConstraintPool.size() == 0;
+}
+
+void DirectContactSolver::AddRigidRow(const btSolverConstraint& c) {
+  for (int s = 0; s < 2; ++s) {
+    Side side;
+    side.solver_body = s == 0 ? c.m_solverBodyIdA : c.m_solverBodyIdB;
+    const btSolverBody& body = m_tmpSolverBodyPool[side.solver_body];
+    side.linear_jacobian = s == 0 ? c.m_contactNormal1 : c.m_contactNormal2;
+    side.angular_jacobian = s == 0 ? c.m_relpos1CrossNormal : c.m_relpos2CrossNormal;
+    // What a unit impulse on this row does to the body (as Bullet applies it).
+    side.delta_linear = side.linear_jacobian * body.internalGetInvMass();
+    side.delta_angular = s == 0 ? c.m_angularComponentA : c.m_angularComponentB;
+    sides_.push_back(side);
+  }
+}
+
+void DirectContactSolver::AddMultibodyRow(const btMultiBodySolverConstraint& c) {
+  for (int s = 0; s < 2; ++s) {
+    Side side;
+    const btMultiBody* multibody = s == 0 ? c.m_multiBodyA : c.m_multiBodyB;
+    if (multibody) {
+      const int index = s == 0 ? c.m_jacAindex : c.m_jacBindex;
+      side.multibody = multibody;
+      side.jacobian = &m_data.m_jacobians[index];
+      side.delta_velocity = &m_data.m_deltaVelocitiesUnitImpulse[index];
+      side.dofs = multibody->getNumDofs() + 6;
+    } else {
+      side.solver_body = s == 0 ? c.m_solverBodyIdA : c.m_solverBodyIdB;
+      const btSolverBody& body = m_tmpSolverBodyPool[side.solver_body];
+      side.linear_jacobian = s == 0 ? c.m_contactNormal1 : c.m_contactNormal2;
+      side.angular_jacobian = s == 0 ? c.m_relpos1CrossNormal : c.m_relpos2CrossNormal;
+      side.delta_linear = side.linear_jacobian * body.internalGetInvMass();
+      side.delta_angular = s == 0 ? c.m_angularComponentA : c.m_angularComponentB;
+    }
+    sides_.push_back(side);
+  }
+}
+
+// Velocity change along side b's jacobian from a unit impulse on side a (zero unless one body).
+btScalar DirectContactSolver::Coupling(const Side& a, const Side& b) const {
+  if (a.multibody || b.multibody) {
+    if (a.multibody != b.multibody) return 0;
+    btScalar sum = 0;
+    for (int k = 0; k < a.dofs; ++k) sum += a.delta_velocity[k] * b.jacobian[k];
+    return sum;
+  }
+  if (a.solver_body != b.solver_body) return 0;
+  return b.linear_jacobian.dot(a.delta_linear) + b.angular_jacobian.dot(a.delta_angular);
+}
+
+void DirectContactSolver::createMLCPFast(const btContactSolverInfo& info) {
+  direct_ = DirectApplies();
+  if (!direct_) return;
+  const int rigid = m_allConstraintPtrArray.size();
+  const int multi = m_multiBodyAllConstraintPtrArray.size();
+  const int n = rigid + multi;
+  sides_.resize(0);
+  b_.resize(n);
+  b_split_.resize(n);
+  lo_.resize(n);
+  hi_.resize(n);
+  x_.resize(n);
+  x_split_.resize(n);
+  friction_of_.resize(n);
+  const bool warmstart = (info.m_solverMode & SOLVER_USE_WARMSTARTING) != 0;
+  // The two row types share their field names, not a base class.
+  auto fill = [&](int i, const auto& c, bool has_split) {
+    // Right-hand sides as velocity errors (Bullet stores them premultiplied by 1 / A_ii).
+    const bool degenerate = btFuzzyZero(c.m_jacDiagABInv);
+    b_[i] = degenerate ? 0 : c.m_rhs / c.m_jacDiagABInv;
+    b_split_[i] = degenerate || !has_split ? 0 : c.m_rhsPenetration / c.m_jacDiagABInv;
+    lo_[i] = c.m_lowerLimit;
+    hi_[i] = c.m_upperLimit;
+    x_[i] = warmstart ? c.m_appliedImpulse : 0;
+    x_split_[i] = warmstart && has_split ? c.m_appliedPushImpulse : 0;
+  };
+  for (int i = 0; i < rigid; ++i) {
+    AddRigidRow(*m_allConstraintPtrArray[i]);
+    friction_of_[i] = m_limitDependencies[i];
+    fill(i, *m_allConstraintPtrArray[i], true);
+  }
+  for (int j = 0; j < multi; ++j) {
+    AddMultibodyRow(*m_multiBodyAllConstraintPtrArray[j]);
+    const int normal = m_multiBodyLimitDependencies[j];
+    friction_of_[rigid + j] = normal < 0 ? -1 : normal + rigid;
+    fill(rigid + j, *m_multiBodyAllConstraintPtrArray[j], false);  // Bullet has no split impulse for multibodies
+  }
+  a_.resize(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j <= i; ++j) {
+      btScalar sum = 0;
+      for (int s = 0; s < 2; ++s) {
+        for (int t = 0; t < 2; ++t) sum += Coupling(sides_[2 * i + s], sides_[2 * j + t]);
+      }
+      if (i == j) sum += info.m_globalCfm / info.m_timeStep;
+      a_.setElem(i, j, sum);
+      a_.setElem(j, i, sum);
+    }
+  }
+}
+
+bool DirectContactSolver::solveMLCP(const btContactSolverInfo& info) {
+  setNumFallbacks(0);
+  const int rigid = m_allConstraintPtrArray.size();
+  const int multi = m_multiBodyAllConstraintPtrArray.size();
+  bool solved = direct_ && dantzig_.solveMLCP(a_, b_, x_, lo_, hi_, friction_of_, info.m_numIterations);
+  bool split = false;
+  for (int i = 0; solved && info.m_splitImpulse && i < rigid; ++i) split = split || b_split_[i] != 0;
+  if (split) solved = dantzig_.solveMLCP(a_, b_split_, x_split_, lo_, hi_, friction_of_, info.m_numIterations);
+  if (!solved) {
+    // Returning false makes Bullet run its Gauss-Seidel iterations on the same rows.
+    if (rigid + multi > 0) ++iterative_solves_;
+    return false;
+  }
+  ++direct_solves_;
+  m_x.resize(rigid);
+  m_xSplit.resize(rigid);
+  m_multiBodyX.resize(multi);
+  for (int i = 0; i < rigid; ++i) {
+    m_x[i] = x_[i];
+    m_xSplit[i] = split ? x_split_[i] : m_allConstraintPtrArray[i]->m_appliedPushImpulse;
+  }
+  for (int j = 0; j < multi; ++j) m_multiBodyX[j] = x_[rigid + j];
+  return true;
+}
+
+}  // namespace ringtoss

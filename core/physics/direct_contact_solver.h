@@ -1,0 +1,65 @@
+#pragma once
+// Bullet's multibody constraint solver with a direct (Dantzig pivoting) solve of small islands in
+// which the robot touches something, and Bullet's projected Gauss-Seidel for everything else.
+//
+// Why: a 1 g ring squeezed by 40 N between ~0.1 kg fingers is so ill-conditioned for Gauss-Seidel
+// that 200 iterations leave a residual of ~0.1 m/s (≈560 iterations to reach 1e-7), and every
+// held step runs all of them. The direct solve is exact for a few rows whatever the mass ratio.
+//
+// Bullet's own btMultiBodyMLCPConstraintSolver cannot be used as it is (3.24): it solves the
+// rigid-body rows and the multibody rows as two separate problems (wrong when the ring touches
+// the robot and the ground at once), and its coupling terms are wrong for rows whose two sides
+// are the same multibody (the finger gear), which made the grasp fail. This class builds one
+// matrix over all rows with the coupling through every shared body.
+//
+// Falls back to Gauss-Seidel (with the world's iterations and residual threshold) when the island
+// has no robot contact, more than max_direct_rows rows, rolling or torsional friction rows, or the
+// pivoting fails. Friction is the two-direction box of the direct solve (|f_i| <= mu·f_n per
+// direction), where Gauss-Seidel uses its implicit cone.
+
+#include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
+#include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
+
+namespace ringtoss {
+
+class DirectContactSolver : public btMultiBodyMLCPConstraintSolver {
+ public:
+  explicit DirectContactSolver(int max_direct_rows);
+
+  // Steps solved directly / by Gauss-Seidel so far (islands with constraint rows).
+  long long direct_solves() const { return direct_solves_; }
+  long long iterative_solves() const { return iterative_solves_; }
+
+ protected:
+  void createMLCPFast(const btContactSolverInfo& info) override;
+  bool solveMLCP(const btContactSolverInfo& info) override;
+
+ private:
+  // One side of a row: a multibody (jacobian and unit-impulse velocity change over its dofs) or
+  // a solver body (rigid or fixed).
+  struct Side {
+    const btMultiBody* multibody = nullptr;
+    const btScalar* jacobian = nullptr;
+    const btScalar* delta_velocity = nullptr;
+    int dofs = 0;
+    int solver_body = -1;
+    btVector3 linear_jacobian{0, 0, 0}, angular_jacobian{0, 0, 0};
+    btVector3 delta_linear{0, 0, 0}, delta_angular{0, 0, 0};
+  };
+  bool DirectApplies() const;
+  void AddRigidRow(const btSolverConstraint& c);
+  void AddMultibodyRow(const btMultiBodySolverConstraint& c);
+  btScalar Coupling(const Side& a, const Side& b) const;
+
+  btDantzigSolver dantzig_;
+  int max_direct_rows_;
+  bool direct_ = false;
+  long long direct_solves_ = 0;
+  long long iterative_solves_ = 0;
+  btAlignedObjectArray<Side> sides_;  // two per row: rigid rows first, then multibody rows
+  btMatrixXu a_;
+  btVectorXu b_, b_split_, x_, x_split_, lo_, hi_;
+  btAlignedObjectArray<int> friction_of_;  // the normal row bounding each friction row, or -1
+};
+
+}  // namespace ringtoss
