@@ -46,14 +46,13 @@
 # Placement (robot base at the origin, facing +x)
 # -----------------------------------------------
 # The throw is a circle swept by joint 1 (velocity limit 1.4835 rad/s) with the ring held flat,
-# fingers pinching the tube top and bottom, released level (zero vertical velocity):
-#   release: ring centre at radius 0.70 m from the base axis, 1.00 m up (reachable with the
-#            gripper level and pointing out, joints clear of their limits);
-#   flight:  to the peg top at z 0.25 m: dz = 0.75 m, T = sqrt(2 dz / g) = 0.391 s;
-#   peg:     0.76 m from the base axis, so the ring travels sqrt(0.76² - 0.70²) = 0.296 m along the
-#            tangent: v = 0.296 / 0.391 = 0.757 m/s, joint 1 at 0.757 / 0.70 = 1.08 rad/s
-#            (73 % of its limit); the ring centre is released at azimuth
-#            90° - atan(0.296 / 0.70) = 67°, moving counter-clockwise.
+# fingers pinching the tube top and bottom and pointing along the throw (pushing the ring),
+# released level (zero vertical velocity). With the hand level and pointing along the circle the
+# iiwa reaches a ring-centre circle of radius 0.65 m at 0.70 m up (higher or wider is out of reach):
+#   flight:  to the peg top at z 0.25 m: dz = 0.45 m, T = sqrt(2 dz / g) = 0.303 s;
+#   peg:     0.70 m from the base axis, so the ring travels sqrt(0.70² - 0.65²) = 0.260 m along the
+#            tangent: v = 0.260 / 0.303 = 0.86 m/s, joint 1 at 0.86 / 0.65 = 1.32 rad/s (89 % of
+#            its limit). A farther peg needs a faster joint 1 than the iiwa has.
 # The peg (radius 0.02 m) stands on the ground at +y; the ring's hole radius is 0.10 - 0.03 =
 # 0.07 m. The platform is a narrow beam (0.3 x 0.08 m, top at 0.40 m) at 0.6 m in front: the ring
 # lies flat on it with its centre 0.03 m (its minor radius) above the top, resting on its near and
@@ -114,7 +113,7 @@ peg:
   length: 0.25
   friction: 1.0
   pose:
-    xyz: [0, 0.76, 0.125]  # standing on the ground; top at 0.25 m
+    xyz: [0, 0.70, 0.125]  # standing on the ground; top at 0.25 m
 
 ground:
   enabled: true

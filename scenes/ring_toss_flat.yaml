@@ -56,7 +56,7 @@ peg:
   length: 0.25
   friction: 1.0
   pose:
-    xyz: [0, 0.76, 0.125]  # standing on the ground; top at 0.25 m
+    xyz: [0, 0.70, 0.125]  # standing on the ground; top at 0.25 m
 
 ground:
   enabled: true

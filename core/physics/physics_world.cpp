@@ -4,6 +4,7 @@
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <algorithm>
@@ -137,6 +138,7 @@ struct PhysicsWorld::Impl {
   std::optional<GripperJoints> gripper;
   std::unique_ptr<btMultiBodyGearConstraint> finger_gear;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
+  std::unique_ptr<btMultiBodyFixedConstraint> ring_weld;  // the ideal grasp, while it holds
 
   RingCollisionShape ring_shape;
   std::unique_ptr<btRigidBody> ring;
@@ -158,6 +160,7 @@ struct PhysicsWorld::Impl {
   ~Impl() {
     // Bullet objects refer to each other: remove from the world before anything is freed.
     if (finger_gear) world->removeMultiBodyConstraint(finger_gear.get());
+    if (ring_weld) world->removeMultiBodyConstraint(ring_weld.get());
     for (auto& motor : motors) world->removeMultiBodyConstraint(motor.get());
     for (btRigidBody* body : {ring.get(), peg.get(), platform.get(), ground.get()}) {
       if (body) world->removeRigidBody(body);
@@ -194,8 +197,9 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const RobotModel& robot, const Ei
                            const PhysicsSettings& settings)
     : impl_(std::make_unique<Impl>(scene, robot)), settings_(settings) {
   SetTimeStep(settings.time_step_s);
-  if (!std::isfinite(settings.gripper_speed_mps) || settings.gripper_speed_mps <= 0) {
-    throw InputError("gripper speed must be > 0 m/s");
+  if (!std::isfinite(settings.gripper_speed_mps) || settings.gripper_speed_mps <= 0 ||
+      !std::isfinite(settings.gripper_open_speed_mps) || settings.gripper_open_speed_mps <= 0) {
+    throw InputError("gripper speeds must be > 0 m/s");
   }
   if (settings.solver_iterations < 1 || settings.solver_iterations > 10000) {
     throw InputError("solver iterations must be 1..10000, got " + std::to_string(settings.solver_iterations));
@@ -410,6 +414,42 @@ void PhysicsWorld::CommandGripperWidth(double width_m) {
   gripper_command_width_m_ = std::clamp(width_m, lo, hi);
 }
 
+// --- Ideal grasp ---
+
+void PhysicsWorld::WeldRingToLink(int link) {
+  Impl& s = *impl_;
+  if (link < 0 || link >= static_cast<int>(s.model.links().size())) {
+    throw InputError("no robot link " + std::to_string(link) + " to weld the ring to");
+  }
+  if (s.ring_weld) throw InputError("the ring is already welded to the robot");
+  const int body = s.robot->BodyOfLink(link);
+  // Frames: B the link's body frame (Bullet's), C the ring's centre-of-mass frame (its body).
+  const Eigen::Isometry3d X_WB = s.robot->LinkPose(link) * s.robot->X_BL(link).inverse();
+  const Eigen::Isometry3d X_WC = ToEigen(s.ring->getWorldTransform());
+  const Eigen::Isometry3d X_BC = X_WB.inverse() * X_WC;
+  s.ring_weld = std::make_unique<btMultiBodyFixedConstraint>(
+      &s.robot->multibody(), body, s.ring.get(), ToBt(Eigen::Vector3d(X_BC.translation())), btVector3(0, 0, 0),
+      ToBt(Eigen::Matrix3d(X_BC.linear())), btMatrix3x3::getIdentity());
+  s.ring_weld->setMaxAppliedImpulse(1e6);
+  s.world->addMultiBodyConstraint(s.ring_weld.get());
+}
+
+void PhysicsWorld::ReleaseRingWeld() {
+  Impl& s = *impl_;
+  if (!s.ring_weld) return;
+  s.world->removeMultiBodyConstraint(s.ring_weld.get());
+  s.ring_weld.reset();
+}
+
+bool PhysicsWorld::ring_welded() const { return impl_->ring_weld != nullptr; }
+
+Eigen::Isometry3d PhysicsWorld::RingPoseInLink(int link) const {
+  if (link < 0 || link >= static_cast<int>(impl_->model.links().size())) {
+    throw InputError("no robot link " + std::to_string(link));
+  }
+  return impl_->robot->LinkPose(link).inverse() * ring_state().X_WRing;
+}
+
 // --- Ring and static bodies ---
 
 RingState PhysicsWorld::ring_state() const {
@@ -605,8 +645,11 @@ void PhysicsWorld::Step(int steps) {
       // speed, saturating at the force limit. Blocked by the ring, the reference runs on to the
       // command and the finger squeezes with the full force limit.
       const double q_cmd = 0.5 * (gripper_command_width_m_ - s.gripper->closed_gap_m);
-      const double max_move = settings_.gripper_speed_mps * h;
-      finger_reference_q_ += std::clamp(q_cmd - finger_reference_q_, -max_move, max_move);
+      const double q_finger = 0.5 * (q(s.gripper->left) + q(s.gripper->right));
+      if (q_cmd > finger_reference_q_ && finger_reference_q_ < q_finger) finger_reference_q_ = q_finger;
+      const double max_close = settings_.gripper_speed_mps * h;
+      const double max_open = settings_.gripper_open_speed_mps * h;
+      finger_reference_q_ += std::clamp(q_cmd - finger_reference_q_, -max_close, max_open);
       for (const int k : {s.gripper->left, s.gripper->right}) {
         const double force =
             tau(k) + settings_.finger_stiffness_N_per_m * (finger_reference_q_ - q(k)) -

@@ -57,6 +57,9 @@ struct PhysicsSettings {
   // The fingers' reference moves towards the commanded width at this speed (a gentle grasp: the
   // WSG 50 can go 0.42 m/s, but slamming 80 g of finger into a 1 g ring throws it out).
   double gripper_speed_mps = 0.05;
+  // An opening finger lets go at once (its reference starts from where the finger is, not from
+  // where a squeeze had wound it up) and opens at this speed: the WSG 50's top speed.
+  double gripper_open_speed_mps = 0.42;
   // Each finger's position loop on that reference (before the force limit).
   double finger_stiffness_N_per_m = 2000.0;
   double finger_damping_Ns_per_m = 40.0;
@@ -134,6 +137,15 @@ class PhysicsWorld {
   void SetRingPose(const Eigen::Isometry3d& X_WRing);
   void SetPegPose(const Eigen::Isometry3d& X_WPeg);
   void SetPlatformPose(const Eigen::Isometry3d& X_WPlatform);
+
+  // --- Ideal grasp: the ring welded to a robot link (a rigid constraint) until released ---
+  // Welds the ring where it is now to URDF link `link`. Throws InputError for a bad link or when
+  // already welded.
+  void WeldRingToLink(int link);
+  void ReleaseRingWeld();  // no-op when not welded
+  bool ring_welded() const;
+  // X_LRing: the ring's pose in URDF link `link`'s frame, from the simulated state.
+  Eigen::Isometry3d RingPoseInLink(int link) const;
 
   // --- Contact and friction ---
   // Sliding friction coefficient, spinning and rolling friction (lengths, m; Bullet's convention).

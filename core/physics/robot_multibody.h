@@ -53,6 +53,8 @@ class RobotMultibody {
   int BodyOfLink(int link) const { return body_of_link_[link]; }
   // World pose of a URDF link from the simulated state.
   Eigen::Isometry3d LinkPose(int link) const;
+  // A URDF link's frame in its body's (centre-of-mass, principal-axes) frame.
+  const Eigen::Isometry3d& X_BL(int link) const { return X_BL_[link]; }
   // The URDF link that names a collider (its body's primary link).
   int PrimaryLinkOfBody(int body) const { return body < 0 ? model_.root_link() : primary_link_[body]; }
   // Identifies a collision object of this robot: the body index, or nullopt if not ours.

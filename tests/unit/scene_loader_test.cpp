@@ -138,7 +138,7 @@ TEST(SceneLoaderTest, DefaultSceneLoadsWithItsNumbers) {
   EXPECT_TRUE(scene.platform.X_WBox.translation().isApprox(Eigen::Vector3d(0.6, 0, 0.2)));
   EXPECT_DOUBLE_EQ(scene.peg.radius_m, 0.02);
   EXPECT_DOUBLE_EQ(scene.peg.length_m, 0.25);
-  EXPECT_TRUE(scene.peg.X_WCylinder.translation().isApprox(Eigen::Vector3d(0, 0.76, 0.125)));
+  EXPECT_TRUE(scene.peg.X_WCylinder.translation().isApprox(Eigen::Vector3d(0, 0.70, 0.125)));
   EXPECT_TRUE(scene.ground.enabled);
   EXPECT_DOUBLE_EQ(scene.ground.height_m, 0.0);
   EXPECT_DOUBLE_EQ(scene.ground.friction, 1.0);

@@ -1,0 +1,64 @@
+#pragma once
+// Runs a toss plan in the physics world and measures what happened: the grasp (how far the ring
+// moved relative to the fingers before release), the release (when the ring actually left the
+// pads, and its state then), the flight (every step until the ring rests), and the landing (where
+// the centre crossed the peg-top height, the landing error there, and kOverPegDefinition at rest).
+//
+// Ideal grasp: the ring is welded to the hand when the fingers have closed and let go exactly at
+// the planned release instant — the planner's own accuracy, free of grasp mechanics. Real grasp:
+// contact and friction only (the study's problem).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/analysis/flight.h"
+#include "core/physics/physics_world.h"
+#include "core/planning/toss_plan.h"
+
+namespace ringtoss {
+
+struct ExecutionOptions {
+  bool ideal_grasp = false;
+  double landing_timeout_s = 5.0;  // after the release: stop when the ring rests, or after this
+};
+
+// The ring's state at one step of its flight (after the release).
+struct FlightSample {
+  double t_s = 0.0;  // world time
+  RingState state;
+};
+
+struct ExecutionReport {
+  bool ideal_grasp = false;
+  double start_time_s = 0.0;  // world time at which the plan's t = 0 ran
+  // The largest displacement of the ring's centre relative to the hand, from the end of the
+  // close until the release command, m; and its largest turn relative to the hand, rad.
+  double max_slip_m = 0.0;
+  double max_slip_rotation_rad = 0.0;
+  // When the ring last touched the fingers (world time, relative to start_time_s like the plan's).
+  double release_time_s = 0.0;
+  RingState release_state;     // the ring just after it left the pads
+  bool released = false;       // the ring left the fingers at all
+  bool dropped_early = false;  // the ring lost the grasp before the release command
+  // Did the robot touch the ring again after the release?
+  bool robot_touched_after_release = false;
+  double robot_touch_time_s = 0.0;
+  std::string robot_touch_link;  // the robot link it touched first
+  std::vector<FlightSample> flight;       // from the release until rest / timeout
+  std::optional<HeightCrossing> crossing;  // the centre crossing the peg-top height (plan time)
+  double landing_error_m = 0.0;            // NaN without a crossing
+  bool rested = false;
+  RingState final_state;
+  PegEncirclement over_peg;
+  double end_time_s = 0.0;  // plan time at the end of the run
+};
+
+// Follows plan from the world's current state (it should be the scene's start: a fresh world).
+// Throws SimulationError from the world, InputError when the plan does not fit the world's robot.
+ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const RobotModel& robot, const TossPlan& plan,
+                                const ExecutionOptions& options = {});
+
+}  // namespace ringtoss

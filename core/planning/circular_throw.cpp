@@ -1,0 +1,290 @@
+#include "core/planning/circular_throw.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/errors.h"
+#include "core/kinematics/kinematics.h"
+#include "core/planning/projectile.h"
+#include "core/text/number_text.h"
+
+namespace ringtoss {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+// The default travel's cap. From rest over θ to rate ω, the tangential acceleration is ω²/(2θ)
+// per metre of radius against the centripetal ω² at release: 1/(2θ) of it, 16 % at half a turn.
+// More travel barely lowers the grasp's load and lengthens the throw and the pre-throw.
+constexpr double kDefaultMaxTravel_rad = std::numbers::pi;
+
+struct JointAxis {
+  Eigen::Vector3d point_W;
+  Eigen::Vector3d axis_W;  // unit, positive joint motion turns about it
+};
+
+JointAxis AxisAt(const ThrowContext& context, int joint_index, const Eigen::VectorXd& q) {
+  const Joint& joint = context.robot->joints()[joint_index];
+  const Eigen::Isometry3d X_WJ =
+      ComputeLinkPose(*context.robot, q, joint.parent_link, context.scene->robot.X_WBase) * joint.X_PJ;
+  return JointAxis{X_WJ.translation(), (X_WJ.linear() * joint.axis_J).normalized()};
+}
+
+std::string Deg(double rad) { return FixedText(rad * kDegPerRad, 2) + " deg"; }
+
+}  // namespace
+
+Eigen::VectorXd ConstantAccelerationFromConstantVelocity(const std::function<Eigen::VectorXd(double)>& traj_cv,
+                                                         double constant_velocity_duration_s, double t_s) {
+  if (!(constant_velocity_duration_s > 0.0)) throw InputError("T_cv must be > 0 s");
+  const Eigen::VectorXd q0 = traj_cv(0.0);
+  return q0 + t_s / (2.0 * constant_velocity_duration_s) * (traj_cv(0.5 * t_s) - q0);
+}
+
+ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOptions& options) {
+  const RobotModel& robot = *context.robot;
+  const Scene& scene = *context.scene;
+  const std::optional<int> joint_index = robot.FindJoint(options.joint_name);
+  if (!joint_index) throw InputError("unknown joint '" + options.joint_name + "'");
+  const Joint& joint = robot.joints()[*joint_index];
+  if (joint.type != JointType::kRevolute && joint.type != JointType::kContinuous) {
+    throw InputError("the circular throw turns a revolute joint; " + joint.name + " is not one");
+  }
+  const int qj = joint.q_index;
+  if (std::find(context.arm_q_indices.begin(), context.arm_q_indices.end(), qj) == context.arm_q_indices.end()) {
+    throw InputError(joint.name + " is not one of the arm joints the throw may move");
+  }
+  if (options.travel_rad && (!std::isfinite(*options.travel_rad) || *options.travel_rad <= 0.0)) {
+    throw InputError("throw travel must be > 0, got " + Deg(*options.travel_rad));
+  }
+  std::vector<double> heights_m = options.release_heights_m;
+  if (heights_m.empty()) throw InputError("circular throw: no release heights to try");
+  for (double h : heights_m) {
+    if (!std::isfinite(h)) throw InputError("circular throw: release heights must be finite");
+  }
+  if (options.radii_m.empty()) throw InputError("circular throw: no radii to try");
+  const double a_limit = joint.limits.acceleration;
+  const double a_stop = std::isfinite(a_limit) ? options.follow_through_acceleration_fraction * a_limit : 10.0;
+
+  const Eigen::Vector3d& g_W = scene.gravity_W;
+  const Eigen::Vector3d up_W = -g_W.normalized();
+  const double h_s = context.time_step_s;
+
+  PoseIkSolver solver(robot, context.ring_in_hand, scene.robot.X_WBase);
+  PoseIkOptions ik;
+  ik.timeout_ms = options.ik_timeout_ms;
+  ik.rng_seed = options.rng_seed;
+  // The release pose to roundoff, so that the tangent passes through the goal exactly.
+  PoseIkOptions release_ik = ik;
+  release_ik.tol_m = 1e-9;
+  release_ik.tol_rad = 1e-9;
+
+  // Why each radius and direction failed; the message gives the preferred (first) radius's.
+  std::vector<std::string> reasons;
+  std::string why_not;
+  std::optional<ThrowPlan> best;
+  // Candidate (height, radius) pairs, slowest joint rate first: a slower throw loads the grasp less.
+  struct Candidate {
+    double height_m, radius_m, rate_rad_s;
+  };
+  std::vector<Candidate> candidates;
+  {
+    const JointAxis axis = AxisAt(context, *joint_index, context.q_seed);
+    for (double height_m : heights_m) {
+      for (double radius_m : options.radii_m) {
+        if (!(radius_m > 0.0) || !std::isfinite(radius_m)) throw InputError("circular throw: radii must be > 0 m");
+        const Eigen::Vector3d centre_W = axis.point_W + (height_m - axis.point_W.dot(up_W)) * up_W;
+        const Eigen::Vector3d goal_h = (context.p_goal_W - centre_W) - (context.p_goal_W - centre_W).dot(up_W) * up_W;
+        const double d_m = goal_h.norm();
+        double rate = std::numeric_limits<double>::infinity();
+        if (radius_m < d_m && height_m > context.p_goal_W.dot(up_W)) {
+          const Eigen::Vector3d p_W = centre_W + radius_m * goal_h.normalized();
+          rate = std::sqrt(d_m * d_m - radius_m * radius_m) /
+                 DiscreteLevelReleaseFlightTime(p_W, context.p_goal_W, g_W, h_s) / radius_m;
+        }
+        candidates.push_back({height_m, radius_m, rate});
+      }
+    }
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.rate_rad_s < b.rate_rad_s; });
+  }
+  for (const Candidate& candidate : candidates) {
+    const double radius_m = candidate.radius_m;
+    const double release_height_m = candidate.height_m;
+    for (double direction : {+1.0, -1.0}) {  // about +axis (counter-clockwise seen along it) or −axis
+      if (!why_not.empty()) reasons.push_back(why_not);
+      why_not.clear();
+      // The axis as posed at the seed; joints before this one do not move during the throw, so it
+      // stays put. It must be vertical for a level, horizontal circle.
+      const JointAxis axis = AxisAt(context, *joint_index, context.q_seed);
+      const double tilt_rad = std::acos(std::clamp(std::abs(axis.axis_W.dot(up_W)), 0.0, 1.0));
+      if (tilt_rad > 1e-3) {
+        throw PlanError("the circular throw needs a vertical joint axis; " + joint.name + "'s is " + Deg(tilt_rad) +
+                        " from vertical");
+      }
+      const double axis_sign = axis.axis_W.dot(up_W) > 0 ? 1.0 : -1.0;  // joint + turns about +up?
+      // Circle centre at the release height; horizontal offsets from the axis.
+      Eigen::Vector3d centre_W = axis.point_W + (release_height_m - axis.point_W.dot(up_W)) * up_W;
+      const Eigen::Vector3d goal_h = (context.p_goal_W - centre_W) - (context.p_goal_W - centre_W).dot(up_W) * up_W;
+      const double d_m = goal_h.norm();
+      if (radius_m >= d_m) {
+        why_not = "radius " + ShortestText(radius_m) + " m is not inside the goal's distance " + FixedText(d_m, 4) +
+                  " m from the axis";
+        continue;
+      }
+      // Tangent point: ψ = acos(ρ/d) behind the goal's azimuth along the direction of motion.
+      const double psi = std::acos(radius_m / d_m);
+      const Eigen::Vector3d goal_dir = goal_h / d_m;
+      const Eigen::Vector3d p_rel = radius_m * (Eigen::AngleAxisd(-direction * psi, up_W) * goal_dir);
+      const Eigen::Vector3d p_release_W = centre_W + p_rel;
+      const Eigen::Vector3d tangent_W = direction * up_W.cross(p_rel.normalized());
+      const double tangent_length_m = std::sqrt(d_m * d_m - radius_m * radius_m);
+      double flight_time_s = 0.0;
+      try {
+        flight_time_s = DiscreteLevelReleaseFlightTime(p_release_W, context.p_goal_W, g_W, h_s);
+      } catch (const PlanError& e) {
+        why_not = std::string(e.what()) + " (release height " + ShortestText(release_height_m) + " m)";
+        continue;
+      }
+      const double speed_mps = tangent_length_m / flight_time_s;
+      const double rate_rad_s = direction * axis_sign * speed_mps / radius_m;  // joint velocity
+      if (std::abs(rate_rad_s) > joint.limits.velocity) {
+        why_not = "radius " + ShortestText(radius_m) + " m needs " + joint.name + " at " +
+                  FixedText(std::abs(rate_rad_s), 4) + " rad/s, over its limit " +
+                  FixedText(joint.limits.velocity, 4) + " rad/s";
+        continue;
+      }
+      // The held ring at release: axis up, +x (centre → pinch) against the motion when pushing.
+      const Eigen::Vector3d x_W = context.grasp_style == GraspStyle::kPush ? -tangent_W : tangent_W;
+      PoseIkResult release;
+      for (double flip : {1.0, -1.0}) {  // squeeze up or down: the torus does not mind
+        Eigen::Isometry3d X_WHeld = Eigen::Isometry3d::Identity();
+        const Eigen::Vector3d z_W = flip * up_W;
+        X_WHeld.linear().col(0) = x_W;
+        X_WHeld.linear().col(1) = z_W.cross(x_W);
+        X_WHeld.linear().col(2) = z_W;
+        X_WHeld.translation() = p_release_W;
+        release = solver.Solve(X_WHeld, context.q_seed, release_ik);
+        if (release.solved) break;
+      }
+      if (!release.solved) {
+        why_not = "the release at radius " + ShortestText(radius_m) + " m, height " +
+                  ShortestText(release_height_m) + " m is out of reach (best IK attempt " +
+                  ShortestText(release.position_error_m) + " m, " + ShortestText(release.orientation_error_rad) +
+                  " rad off)";
+        continue;
+      }
+      const Eigen::VectorXd& q_r = release.q;
+      // Room: travel back from the release, stopping distance beyond it.
+      const double omega = std::abs(rate_rad_s);
+      const double sign = rate_rad_s > 0 ? 1.0 : -1.0;
+      const double stop_rad = omega * omega / (2.0 * a_stop);
+      const double lower = joint.limits.lower + options.limit_margin_rad;
+      const double upper = joint.limits.upper - options.limit_margin_rad;
+      const double room_back_rad = sign > 0 ? q_r(qj) - lower : upper - q_r(qj);
+      const double room_ahead_rad = sign > 0 ? upper - q_r(qj) : q_r(qj) - lower;
+      if (room_ahead_rad < stop_rad) {
+        why_not = joint.name + " at release (" + Deg(q_r(qj)) + ") leaves " + Deg(room_ahead_rad) +
+                  " to stop, the follow-through needs " + Deg(stop_rad);
+        continue;
+      }
+      double travel_rad = options.travel_rad.value_or(std::min(room_back_rad, kDefaultMaxTravel_rad));
+      if (travel_rad > room_back_rad + 1e-12) {
+        why_not = "a travel of " + Deg(travel_rad) + " from the release at " + Deg(q_r(qj)) + " would pass " +
+                  joint.name + "'s limit (room " + Deg(room_back_rad) + ")";
+        continue;
+      }
+      if (!(travel_rad > 0.0)) {
+        why_not = joint.name + " at release (" + Deg(q_r(qj)) + ") leaves no travel";
+        continue;
+      }
+      // The release falls on the simulator's step grid (the throw starts on it): the travel is
+      // trimmed to make T_ca a whole number of steps.
+      const double steps = std::floor(2.0 * travel_rad / (omega * h_s) + 1e-9);
+      if (steps < 1.0) {
+        why_not = "a travel of " + Deg(travel_rad) + " is shorter than one time step";
+        continue;
+      }
+      travel_rad = 0.5 * omega * steps * h_s;
+      const double T_cv = travel_rad / omega;
+      const double T_ca = 2.0 * T_cv;
+      const double accel = rate_rad_s / T_ca;  // signed, = ω / (2 T_cv)
+      if (std::abs(accel) > a_limit) {
+        why_not = "a travel of " + Deg(travel_rad) + " needs " + FixedText(std::abs(accel), 4) + " rad/s², over " +
+                  joint.name + "'s limit " + FixedText(a_limit, 4) + " rad/s²";
+        continue;
+      }
+
+      ThrowPlan plan;
+      plan.strategy = ThrowStrategy::kCircular;
+      plan.grasp_style = context.grasp_style;
+      for (int k : context.arm_q_indices) plan.joint_names.push_back(robot.joints()[robot.movable_joints()[k]].name);
+      plan.q_release = q_r;
+      plan.q_start = q_r;
+      plan.q_start(qj) -= sign * travel_rad;
+      plan.qd_release = Eigen::VectorXd::Zero(robot.num_positions());
+      plan.qd_release(qj) = rate_rad_s;
+      plan.duration_s = T_ca;
+      const int n = static_cast<int>(context.arm_q_indices.size());
+      auto arm = [&](const Eigen::VectorXd& full) {
+        Eigen::VectorXd out(n);
+        for (int i = 0; i < n; ++i) out(i) = full(context.arm_q_indices[i]);
+        return out;
+      };
+      Eigen::VectorXd qdd_arm = Eigen::VectorXd::Zero(n);
+      for (int i = 0; i < n; ++i) {
+        if (context.arm_q_indices[i] == qj) qdd_arm(i) = accel;
+      }
+      // A quadratic in t: the quintic Hermite between these two knots is exactly it.
+      TrajectoryKnot start;
+      start.t_s = 0.0;
+      start.q = arm(plan.q_start);
+      start.qd = Eigen::VectorXd::Zero(n);
+      start.qdd = qdd_arm;
+      start.phase = "throw";
+      TrajectoryKnot end;
+      end.t_s = T_ca;
+      end.q = arm(plan.q_release);
+      end.qd = arm(plan.qd_release);
+      end.qdd = qdd_arm;
+      plan.knots = {start, end};
+
+      plan.X_WRing_release = RingPoseInHand(context, q_r);
+      const FrameVelocity V = RingVelocityInHand(context, q_r, plan.qd_release);
+      plan.v_release_W = V.v_W;
+      plan.w_release_W = V.w_W;
+      plan.flight_time_s = flight_time_s;
+
+      ThrowCircle circle;
+      circle.joint_name = joint.name;
+      circle.axis_point_W = axis.point_W;
+      circle.axis_W = axis.axis_W;
+      circle.centre_W = centre_W;
+      circle.radius_m = (plan.X_WRing_release.translation() - centre_W).norm();
+      circle.travel_rad = travel_rad;
+      circle.joint_rate_rad_s = rate_rad_s;
+      circle.joint_acceleration_rad_s2 = accel;
+      circle.constant_velocity_duration_s = T_cv;
+      circle.constant_acceleration_duration_s = T_ca;
+      circle.p_release_W = plan.X_WRing_release.translation();
+      circle.tangent_W = plan.v_release_W.normalized();
+      const Eigen::Vector3d to_goal = context.p_goal_W - circle.p_release_W;
+      const Eigen::Vector3d to_goal_h = to_goal - to_goal.dot(up_W) * up_W;
+      const Eigen::Vector3d t_h = (circle.tangent_W - circle.tangent_W.dot(up_W) * up_W).normalized();
+      circle.tangent_length_m = to_goal_h.dot(t_h);
+      circle.tangent_miss_m = (to_goal_h - circle.tangent_length_m * t_h).norm();
+      plan.circle = circle;
+      // Prefer the direction with the gentler acceleration (more travel).
+      if (!best || std::abs(accel) < std::abs(best->circle->joint_acceleration_rad_s2)) best = std::move(plan);
+    }
+    if (best) return *best;
+  }
+  if (!why_not.empty()) reasons.push_back(why_not);
+  std::string message = "no circular throw about " + joint.name + " works: ";
+  for (size_t i = 0; i < reasons.size() && i < 2; ++i) message += (i ? "; " : "") + reasons[i];
+  if (reasons.size() > 2) message += " (and " + std::to_string(reasons.size() - 2) + " more)";
+  throw PlanError(message);
+}
+
+}  // namespace ringtoss

@@ -1,0 +1,183 @@
+#include "core/planning/grasp_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "core/errors.h"
+#include "core/kinematics/kinematics.h"
+#include "core/physics/grasp_geometry.h"
+#include "core/text/number_text.h"
+
+namespace ringtoss {
+namespace {
+
+struct Finger {
+  int q_index = -1;
+  int link = -1;
+  const CollisionShape* pad = nullptr;
+};
+
+std::vector<Finger> FindFingers(const RobotModel& robot) {
+  std::vector<Finger> fingers;
+  for (int k = 0; k < robot.num_positions(); ++k) {
+    const Joint& joint = robot.joints()[robot.movable_joints()[k]];
+    if (joint.type != JointType::kPrismatic) continue;
+    Finger f;
+    f.q_index = k;
+    f.link = joint.child_link;
+    for (const CollisionShape& shape : robot.links()[joint.child_link].collisions) {
+      if (shape.type == ShapeType::kBox) f.pad = &shape;
+    }
+    if (!f.pad) throw InputError("finger link " + robot.links()[f.link].name + " has no box pad");
+    fingers.push_back(f);
+  }
+  if (fingers.size() != 2) throw InputError("the robot needs exactly two prismatic finger joints for a grasp");
+  return fingers;
+}
+
+// Gap between the pads' inner faces with both fingers at `finger_q`.
+double PadGap(const RobotModel& robot, const std::vector<Finger>& fingers, Eigen::VectorXd q, double finger_q) {
+  for (const Finger& f : fingers) q(f.q_index) = finger_q;
+  const auto X_WL = ComputeLinkPoses(robot, q);
+  const Eigen::Vector3d a = X_WL[fingers[0].link] * fingers[0].pad->X_LS.translation();
+  const Eigen::Vector3d b = X_WL[fingers[1].link] * fingers[1].pad->X_LS.translation();
+  // The pad's thinnest extent is its thickness along the squeeze.
+  return (b - a).norm() - fingers[0].pad->box_size_m.minCoeff();
+}
+
+// Horizontal distance from p to the platform's top face (0 inside it).
+double DistanceToPlatformTop(const BoxSpec& platform, const Eigen::Vector3d& p_W) {
+  const Eigen::Vector3d p_B = platform.X_WBox.inverse() * p_W;
+  const Eigen::Vector2d half = 0.5 * platform.size_m.head<2>();
+  const Eigen::Vector2d outside = (p_B.head<2>().cwiseAbs() - half).cwiseMax(0.0);
+  return outside.norm();
+}
+
+Eigen::Isometry3d Translated(const Eigen::Isometry3d& X, const Eigen::Vector3d& d_W) {
+  Eigen::Isometry3d out = X;
+  out.translation() += d_W;
+  return out;
+}
+
+}  // namespace
+
+IkFrame HeldRingFrame(const RobotModel& robot, const Eigen::Isometry3d& X_WBase, const RingSpec& ring) {
+  const std::vector<Finger> fingers = FindFingers(robot);
+  const int hand = robot.joints()[robot.movable_joints()[fingers[0].q_index]].parent_link;
+  const Eigen::VectorXd q = robot.nominal_positions();
+  const Eigen::Isometry3d X_WHeld = RingPoseBetweenPads(robot, q, X_WBase, ring);
+  return IkFrame{hand, ComputeLinkPose(robot, q, hand, X_WBase).inverse() * X_WHeld};
+}
+
+GraspPlan PlanGrasp(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
+                    const GraspOptions& options) {
+  if (!(options.pregrasp_distance_m > 0.0) || !std::isfinite(options.pregrasp_distance_m)) {
+    throw InputError("grasp: pregrasp distance must be > 0 m");
+  }
+  if (!(options.lift_height_m >= 0.0) || !std::isfinite(options.lift_height_m)) {
+    throw InputError("grasp: lift height must be >= 0 m");
+  }
+  if (q_start.size() != robot.num_positions() || !q_start.allFinite()) {
+    throw InputError("grasp: the start configuration needs " + std::to_string(robot.num_positions()) +
+                     " finite joint positions");
+  }
+  const std::vector<Finger> fingers = FindFingers(robot);
+  GraspPlan plan;
+  plan.ring_in_hand = HeldRingFrame(robot, scene.robot.X_WBase, scene.ring);
+  plan.hand_link = plan.ring_in_hand.link;
+  const JointLimits& finger_limits = robot.joints()[robot.movable_joints()[fingers[0].q_index]].limits;
+  plan.open_width_m = PadGap(robot, fingers, q_start, finger_limits.upper);
+  plan.closed_width_m = PadGap(robot, fingers, q_start, finger_limits.lower);
+  plan.ring_width_m = 2.0 * scene.ring.minor_radius_m;
+  if (plan.ring_width_m >= plan.open_width_m) {
+    throw PlanError("the ring's tube (" + ShortestText(plan.ring_width_m) + " m thick) does not fit between the open pads (" +
+                    ShortestText(plan.open_width_m) + " m)");
+  }
+
+  // Candidate pinch azimuths: where the lower pad can pass beside the platform, nearest the
+  // robot's base first (shorter reach, more of the workspace left for the throw).
+  const Eigen::Isometry3d& X_WRing = scene.ring.X_WRing;
+  const double R = scene.ring.major_radius_m;
+  const double pad_reach_m = 0.5 * fingers[0].pad->box_size_m.maxCoeff();
+  std::vector<double> azimuths = options.azimuths_rad;
+  if (scene.ring.profile == RingProfile::kDented) {
+    azimuths = {0.0};
+  } else if (azimuths.empty()) {
+    for (int k = 0; k < 24; ++k) azimuths.push_back(k * std::numbers::pi / 12.0);
+  }
+  struct Candidate {
+    double azimuth_rad;
+    double base_distance_m;
+  };
+  std::vector<Candidate> candidates;
+  const Eigen::Vector3d p_WBase = scene.robot.X_WBase.translation();
+  for (double beta : azimuths) {
+    if (!std::isfinite(beta)) throw InputError("grasp: azimuths must be finite");
+    const Eigen::Vector3d p_WPinch = X_WRing * Eigen::Vector3d(R * std::cos(beta), R * std::sin(beta), 0.0);
+    if (DistanceToPlatformTop(scene.platform, p_WPinch) < pad_reach_m + options.platform_clearance_m) continue;
+    candidates.push_back({beta, (p_WPinch - p_WBase).head<2>().norm()});
+  }
+  if (candidates.empty()) {
+    throw PlanError("no pinch point on the ring's tube leaves room for the pads beside the platform (each pad reaches " +
+                    ShortestText(pad_reach_m) + " m around the pinch point, plus " +
+                    ShortestText(options.platform_clearance_m) + " m clearance)");
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.base_distance_m < b.base_distance_m - 1e-12; });
+
+  PoseIkSolver solver(robot, plan.ring_in_hand, scene.robot.X_WBase);
+  PoseIkOptions ik;
+  ik.timeout_ms = options.ik_timeout_ms;
+  ik.rng_seed = options.rng_seed;
+  ik.seed = IkSeed::kCurrent;
+  double best_error_m = std::numeric_limits<double>::infinity();
+  std::string best_description = "none";
+  for (const Candidate& c : candidates) {
+    for (bool flipped : {false, true}) {
+      ++plan.candidates_tried;
+      Eigen::Isometry3d X_WHeld = X_WRing * Eigen::AngleAxisd(c.azimuth_rad, Eigen::Vector3d::UnitZ());
+      if (flipped) X_WHeld = X_WHeld * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX());
+      // The fingers point from the pinch towards the centre (−x of H): back off along +x.
+      const Eigen::Isometry3d X_WPre = Translated(X_WHeld, options.pregrasp_distance_m * X_WHeld.linear().col(0));
+      const Eigen::Isometry3d X_WLift = Translated(X_WHeld, options.lift_height_m * Eigen::Vector3d::UnitZ());
+      const PoseIkResult pre = solver.Solve(X_WPre, q_start, ik);
+      if (!pre.solved) {
+        if (pre.position_error_m < best_error_m) {
+          best_error_m = pre.position_error_m;
+          best_description = "pregrasp at azimuth " + FixedText(c.azimuth_rad * 180.0 / std::numbers::pi, 1) +
+                             " deg: " + ShortestText(pre.position_error_m) + " m, " +
+                             ShortestText(pre.orientation_error_rad) + " rad off";
+        }
+        continue;
+      }
+      const PoseIkResult grasp = solver.Solve(X_WHeld, pre.q, ik);
+      const PoseIkResult lift = grasp.solved ? solver.Solve(X_WLift, grasp.q, ik) : grasp;
+      if (!grasp.solved || !lift.solved) {
+        const PoseIkResult& failed = grasp.solved ? lift : grasp;
+        if (failed.position_error_m < best_error_m) {
+          best_error_m = failed.position_error_m;
+          best_description = std::string(grasp.solved ? "lift" : "grasp") + " at azimuth " +
+                             FixedText(c.azimuth_rad * 180.0 / std::numbers::pi, 1) + " deg: " +
+                             ShortestText(failed.position_error_m) + " m, " +
+                             ShortestText(failed.orientation_error_rad) + " rad off";
+        }
+        continue;
+      }
+      plan.azimuth_rad = c.azimuth_rad;
+      plan.flipped = flipped;
+      plan.X_WHeld_grasp = X_WHeld;
+      plan.X_WHeld_pregrasp = X_WPre;
+      plan.X_WHeld_lift = X_WLift;
+      plan.q_pregrasp = pre.q;
+      plan.q_grasp = grasp.q;
+      plan.q_lift = lift.q;
+      return plan;
+    }
+  }
+  throw PlanError("no grasp of the ring is reachable (" + std::to_string(plan.candidates_tried) +
+                  " candidates tried; closest: " + best_description + ")");
+}
+
+}  // namespace ringtoss

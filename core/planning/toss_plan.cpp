@@ -1,0 +1,392 @@
+#include "core/planning/toss_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/errors.h"
+#include "core/kinematics/kinematics.h"
+#include "core/text/number_text.h"
+
+namespace ringtoss {
+namespace {
+
+// A quintic from rest to rest over T peaks at 15/8 Δ/T (velocity) and 10/√3 Δ/T² (acceleration).
+constexpr double kQuinticPeakVelocity = 15.0 / 8.0;
+constexpr double kQuinticPeakAcceleration = 5.773502691896258;
+constexpr double kMinMoveDuration_s = 0.2;
+// The throw starts accelerating: the settle's last piece ramps the acceleration up over this.
+constexpr double kAccelerationRamp_s = 0.05;
+// The drop-away may use this much of each joint's acceleration limit.
+constexpr double kDropAwayAccelerationFraction = 0.9;
+constexpr double kDropAwayRamp_s = 0.02;  // from zero to full acceleration
+constexpr double kStopTimeConstant_s = 0.1;
+constexpr double kSpeedBound_s = 0.05;
+constexpr double kMaxStop_s = 5.0;
+
+class KnotBuilder {
+ public:
+  KnotBuilder(const RobotModel& robot, std::vector<int> arm) : robot_(robot), arm_(std::move(arm)) {}
+
+  Eigen::VectorXd Arm(const Eigen::VectorXd& full) const {
+    Eigen::VectorXd out(arm_.size());
+    for (size_t i = 0; i < arm_.size(); ++i) out(i) = full(arm_[i]);
+    return out;
+  }
+  double now_s() const { return knots_.empty() ? 0.0 : knots_.back().t_s; }
+  const TrajectoryKnot& last() const { return knots_.back(); }
+
+  TrajectoryKnot& Add(double t_s, const Eigen::VectorXd& q_arm, const Eigen::VectorXd& qd_arm,
+                      const Eigen::VectorXd& qdd_arm, const std::string& phase = "") {
+    TrajectoryKnot k;
+    k.t_s = t_s;
+    k.q = q_arm;
+    k.qd = qd_arm;
+    k.qdd = qdd_arm;
+    k.phase = phase;
+    knots_.push_back(k);
+    return knots_.back();
+  }
+  TrajectoryKnot& Rest(double t_s, const Eigen::VectorXd& q_arm, const std::string& phase = "") {
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q_arm.size());
+    return Add(t_s, q_arm, zero, zero, phase);
+  }
+
+  // Duration of a rest-to-rest quintic over Δq within the given fractions of the limits.
+  double MoveDuration(const Eigen::VectorXd& from_arm, const Eigen::VectorXd& to_arm, double fv, double fa) const {
+    double T = kMinMoveDuration_s;
+    for (size_t i = 0; i < arm_.size(); ++i) {
+      const JointLimits& lim = robot_.joints()[robot_.movable_joints()[arm_[i]]].limits;
+      const double dq = std::abs(to_arm(i) - from_arm(i));
+      if (std::isfinite(lim.velocity)) T = std::max(T, kQuinticPeakVelocity * dq / (fv * lim.velocity));
+      if (std::isfinite(lim.acceleration)) T = std::max(T, std::sqrt(kQuinticPeakAcceleration * dq / (fa * lim.acceleration)));
+    }
+    return T;
+  }
+
+  // Rest to rest through waypoints (arm positions), evenly timed over T, velocities at the
+  // interior waypoints from central differences, accelerations 0 there.
+  void Through(const std::vector<Eigen::VectorXd>& waypoints_arm, double T, const std::string& first_phase) {
+    const double t0 = now_s();
+    const int n = static_cast<int>(waypoints_arm.size());
+    const double dt = T / n;
+    for (int i = 0; i < n; ++i) {
+      const double t = t0 + (i + 1) * dt;
+      if (i + 1 == n) {
+        Rest(t, waypoints_arm[i], "");
+      } else {
+        const Eigen::VectorXd& prev = i == 0 ? last().q : waypoints_arm[i - 1];
+        const Eigen::VectorXd qd = (waypoints_arm[i + 1] - prev) / (2.0 * dt);
+        Add(t, waypoints_arm[i], qd, Eigen::VectorXd::Zero(qd.size()));
+      }
+    }
+    (void)first_phase;
+  }
+
+  std::vector<TrajectoryKnot>& knots() { return knots_; }
+
+ private:
+  const RobotModel& robot_;
+  std::vector<int> arm_;
+  std::vector<TrajectoryKnot> knots_;
+};
+
+// IK waypoints of the held-ring frame along a straight line (orientation fixed), seeded one from
+// the next; the last is q_to itself.
+std::vector<Eigen::VectorXd> StraightLine(const RobotModel& robot, const Scene& scene, const GraspPlan& grasp,
+                                          const Eigen::Isometry3d& X_WFrom, const Eigen::Isometry3d& X_WTo,
+                                          const Eigen::VectorXd& q_from, const Eigen::VectorXd& q_to, int pieces,
+                                          const KnotBuilder& b) {
+  PoseIkSolver solver(robot, grasp.ring_in_hand, scene.robot.X_WBase);
+  PoseIkOptions ik;
+  ik.timeout_ms = 50.0;
+  std::vector<Eigen::VectorXd> out;
+  Eigen::VectorXd seed = q_from;
+  for (int i = 1; i < pieces; ++i) {
+    Eigen::Isometry3d X = X_WTo;
+    X.translation() = X_WFrom.translation() + (X_WTo.translation() - X_WFrom.translation()) * (double(i) / pieces);
+    const PoseIkResult r = solver.Solve(X, seed, ik);
+    if (!r.solved) {
+      throw PlanError("the straight move of the hand is out of reach at " + std::to_string(i) + "/" +
+                      std::to_string(pieces) + " of the way (" + ShortestText(r.position_error_m) + " m off)");
+    }
+    seed = r.q;
+    out.push_back(b.Arm(r.q));
+  }
+  out.push_back(b.Arm(q_to));
+  return out;
+}
+
+double PathLength(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return (a.translation() - b.translation()).norm();
+}
+
+
+// The follow-through: a drop-away, then every joint stops. A level-released ring falls out of the fingers onto the lower pad unless the hand
+// gets out from under it (it must slide 7 cm along the pads to clear them, while falling 3 cm
+// reaches the open lower pad in 78 ms). So for drop_away_s the hand's point at the ring's centre
+// accelerates with gravity (falling with the ring, the opening pads part from it) and backs off
+// along the throw, its orientation held: joint accelerations by damped least squares on the
+// Jacobian, scaled into the limits, integrated every time step and recorded as knots every 5 ms.
+void FollowThrough(const RobotModel& robot, const Scene& scene, const GraspPlan& grasp, const ThrowPlan& throw_plan,
+              const std::vector<int>& arm, const TossPlanOptions& options, KnotBuilder& b) {
+  const int n = static_cast<int>(arm.size());
+  const double h = options.time_step_s;
+  const int link = grasp.ring_in_hand.link;
+  const Eigen::Vector3d p_LH = grasp.ring_in_hand.X_LF.translation();
+  Eigen::VectorXd q = throw_plan.q_release;
+  Eigen::VectorXd qd = throw_plan.qd_release;
+  Eigen::Vector3d back_W = -throw_plan.v_release_W;
+  back_W -= back_W.dot(scene.gravity_W.normalized()) * scene.gravity_W.normalized();
+  back_W = back_W.norm() > 1e-9 ? back_W.normalized() : Eigen::Vector3d::Zero();
+  Eigen::Matrix<double, 6, 1> a_des;
+  a_des << scene.gravity_W + options.drop_away_backoff_mps2 * back_W, Eigen::Vector3d::Zero();
+  auto arm_jacobian = [&](const Eigen::VectorXd& q_full) {
+    const Eigen::Matrix<double, 6, Eigen::Dynamic> J = ComputeGeometricJacobian(robot, q_full, link, p_LH, scene.robot.X_WBase);
+    Eigen::Matrix<double, 6, Eigen::Dynamic> Ja(6, n);
+    for (int i = 0; i < n; ++i) Ja.col(i) = J.col(arm[i]);
+    return Ja;
+  };
+  const int drop_steps = static_cast<int>(std::round(options.drop_away_s / h));
+  const int max_steps = drop_steps + static_cast<int>(std::round(kMaxStop_s / h));
+  const int record_every = std::max(1, static_cast<int>(std::round(0.005 / h)));
+  const double t0 = b.now_s();
+  Eigen::VectorXd qdd_arm(n);
+  Eigen::VectorXd qdd_prev = b.last().qdd;
+  for (int k = 1; k <= max_steps; ++k) {
+    Eigen::VectorXd qd_arm(n);
+    for (int i = 0; i < n; ++i) qd_arm(i) = qd(arm[i]);
+    const bool dropping = k <= drop_steps;
+    if (dropping) {
+      // Position only (the hand may turn): the three rows, min-norm.
+      const Eigen::Matrix<double, 6, Eigen::Dynamic> J = arm_jacobian(q);
+      const double eps = 1e-6;
+      const Eigen::Matrix<double, 6, 1> Jdot_qd = (arm_jacobian(q + eps * qd) - J) / eps * qd_arm;
+      const Eigen::Matrix<double, 3, Eigen::Dynamic> Jv = J.topRows<3>();
+      const Eigen::Matrix3d JJt = Jv * Jv.transpose() + 1e-4 * Eigen::Matrix3d::Identity();
+      qdd_arm = Jv.transpose() * JJt.ldlt().solve(Eigen::Vector3d(a_des.head<3>() - Jdot_qd.head<3>()));
+    } else {
+      // Stop: each joint slows at most at half its limit, smoothly as its speed runs out.
+      for (int i = 0; i < n; ++i) {
+        const JointLimits& lim = robot.joints()[robot.movable_joints()[arm[i]]].limits;
+        qdd_arm(i) = std::clamp(-qd_arm(i) / kStopTimeConstant_s, -0.5 * lim.acceleration, 0.5 * lim.acceleration);
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      const JointLimits& lim = robot.joints()[robot.movable_joints()[arm[i]]].limits;
+      const double a_max = kDropAwayAccelerationFraction * lim.acceleration;
+      // Speed bounds: below the velocity limit, and never faster than the joint can still stop
+      // before its position limit at a third of its acceleration limit. Approached smoothly
+      // (acceleration towards the bound over kSpeedBound_s), never enforced by a jump.
+      const double a_stop = lim.acceleration / 3.0;
+      const double room_up = std::max(0.0, lim.upper - 0.05 - q(arm[i]));
+      const double room_down = std::max(0.0, q(arm[i]) - (lim.lower + 0.05));
+      const double v_up = std::min(0.9 * lim.velocity, std::sqrt(2.0 * a_stop * room_up));
+      const double v_down = std::min(0.9 * lim.velocity, std::sqrt(2.0 * a_stop * room_down));
+      const double qdd_hi = std::max((v_up - qd(arm[i])) / kSpeedBound_s, -a_max);
+      const double qdd_lo = std::min((-v_down - qd(arm[i])) / kSpeedBound_s, a_max);
+      double qdd = std::clamp(qdd_arm(i), -a_max, a_max);
+      qdd = std::clamp(qdd, std::min(qdd_lo, qdd_hi), std::max(qdd_lo, qdd_hi));
+      // Ramp the acceleration (the knots' quintics then follow it without overshoot).
+      const double max_change = a_max * h / kDropAwayRamp_s;
+      qdd_arm(i) = std::clamp(qdd, qdd_prev(i) - max_change, qdd_prev(i) + max_change);
+      // Exact for an acceleration held over the step (the knots' positions must be the integral
+      // of their velocities, or the quintics between them bend to make up the difference).
+      q(arm[i]) += qd(arm[i]) * h + 0.5 * qdd_arm(i) * h * h;
+      qd(arm[i]) += qdd_arm(i) * h;
+    }
+    qdd_prev = qdd_arm;
+    const bool stopped = !dropping && b.Arm(qd).cwiseAbs().maxCoeff() < 1e-5 && qdd_arm.cwiseAbs().maxCoeff() < 1e-3;
+    if (k % record_every == 0 || stopped) {
+      if (stopped) {
+        b.Rest(t0 + k * h, b.Arm(q));
+        return;
+      }
+      b.Add(t0 + k * h, b.Arm(q), b.Arm(qd), qdd_arm);
+    }
+  }
+  throw PlanError("the arm does not come to rest within " + ShortestText(kMaxStop_s) + " s after the drop-away");
+}
+
+}  // namespace
+
+std::vector<int> ArmQIndices(const RobotModel& robot) {
+  std::vector<int> arm;
+  for (int k = 0; k < robot.num_positions(); ++k) {
+    const JointType type = robot.joints()[robot.movable_joints()[k]].type;
+    if (type == JointType::kRevolute || type == JointType::kContinuous) arm.push_back(k);
+  }
+  return arm;
+}
+
+ThrowContext MakeThrowContext(const Scene& scene, const RobotModel& robot, const GraspPlan& grasp,
+                              GraspStyle grasp_style, double time_step_s) {
+  ThrowContext c;
+  c.robot = &robot;
+  c.scene = &scene;
+  c.ring_in_hand = grasp.ring_in_hand;
+  c.q_seed = grasp.q_lift;
+  c.arm_q_indices = ArmQIndices(robot);
+  c.p_goal_W = PegTopCentre(scene.peg);
+  c.time_step_s = time_step_s;
+  c.grasp_style = grasp_style;
+  return c;
+}
+
+ThrowPlan PlanThrow(const ThrowContext& context, const TossPlanOptions& options) {
+  switch (options.strategy) {
+    case ThrowStrategy::kCircular: return PlanCircularThrow(context, options.circular);
+    case ThrowStrategy::kSampled: return PlanSampledThrow(context, options.sampled);
+  }
+  throw InputError("unknown throw strategy");
+}
+
+TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
+                          const GraspPlan& grasp, const ThrowPlan& throw_plan, const TossPlanOptions& options) {
+  const double fv = options.move_velocity_fraction, fa = options.move_acceleration_fraction;
+  if (!(fv > 0.0 && fv <= 1.0) || !(fa > 0.0 && fa <= 1.0)) {
+    throw InputError("move limit fractions must be in (0, 1]");
+  }
+  if (!(options.time_step_s > 0.0)) throw InputError("time step must be > 0 s");
+  TossPlan plan;
+  plan.options = options;
+  plan.grasp = grasp;
+  plan.throw_plan = throw_plan;
+  plan.arm_q_indices = ArmQIndices(robot);
+  for (int k : plan.arm_q_indices) plan.joint_names.push_back(robot.joints()[robot.movable_joints()[k]].name);
+  if (plan.joint_names != throw_plan.joint_names) {
+    throw InputError("the throw plan commands other joints than the arm's");
+  }
+  plan.p_goal_W = PegTopCentre(scene.peg);
+  KnotBuilder b(robot, plan.arm_q_indices);
+  auto segment = [&](const std::string& phase) { plan.segments.push_back({phase, b.now_s(), b.now_s()}); };
+  auto close_segment = [&] { plan.segments.back().end_time_s = b.now_s(); };
+
+  // pregrasp: open the fingers, move to the pregrasp pose.
+  b.Rest(0.0, b.Arm(q_start), "pregrasp").gripper_width_m = grasp.open_width_m;
+  segment("pregrasp");
+  // Opening takes (open − current gap)/speed at most; wait for it before moving.
+  b.Rest(b.now_s() + std::max(kMinMoveDuration_s, b.MoveDuration(b.Arm(q_start), b.Arm(grasp.q_pregrasp), fv, fa)),
+         b.Arm(grasp.q_pregrasp));
+  close_segment();
+
+  // grasp: straight in along the fingers.
+  segment("grasp");
+  b.knots().back().phase = "grasp";
+  {
+    const double dist_m = PathLength(grasp.X_WHeld_pregrasp, grasp.X_WHeld_grasp);
+    const double T = std::max(dist_m / options.approach_speed_mps,
+                              b.MoveDuration(b.Arm(grasp.q_pregrasp), b.Arm(grasp.q_grasp), fv, fa));
+    b.Through(StraightLine(robot, scene, grasp, grasp.X_WHeld_pregrasp, grasp.X_WHeld_grasp, grasp.q_pregrasp,
+                           grasp.q_grasp, 4, b),
+              T, "grasp");
+  }
+  close_segment();
+
+  // close: squeeze; the fingers travel (open − ring)/2 each at the gripper speed, then settle.
+  segment("close");
+  b.knots().back().phase = "close";
+  b.knots().back().gripper_width_m = grasp.closed_width_m;
+  const double close_s = 0.5 * (grasp.open_width_m - grasp.ring_width_m) / options.gripper_speed_mps + options.close_settle_s;
+  b.Rest(b.now_s() + close_s, b.Arm(grasp.q_grasp));
+  close_segment();
+
+  // lift: straight up.
+  segment("lift");
+  b.knots().back().phase = "lift";
+  {
+    const double dist_m = PathLength(grasp.X_WHeld_grasp, grasp.X_WHeld_lift);
+    const double T = std::max(dist_m / options.approach_speed_mps,
+                              b.MoveDuration(b.Arm(grasp.q_grasp), b.Arm(grasp.q_lift), fv, fa));
+    b.Through(StraightLine(robot, scene, grasp, grasp.X_WHeld_grasp, grasp.X_WHeld_lift, grasp.q_grasp, grasp.q_lift,
+                           4, b),
+              T, "lift");
+  }
+  close_segment();
+
+  // pre-throw: slowly to the throw's start, then settle there.
+  segment("pre-throw");
+  b.knots().back().phase = "pre-throw";
+  const Eigen::VectorXd q_throw0 = b.Arm(throw_plan.q_start);
+  b.Rest(b.now_s() + b.MoveDuration(b.Arm(grasp.q_lift), q_throw0, fv, fa), q_throw0, "settle");
+  close_segment();
+  segment("settle");
+  // The throw starts on the simulator's step grid, so that its release does too.
+  {
+    const double h = options.time_step_s;
+    const double throw_start_s = std::ceil((b.now_s() + std::max(options.prethrow_settle_s, kAccelerationRamp_s)) / h - 1e-9) * h;
+    b.Rest(throw_start_s - kAccelerationRamp_s, q_throw0);
+  }
+  close_segment();
+
+  // throw: the strategy's knots, shifted to start after the acceleration ramp.
+  const TrajectoryKnot& first = throw_plan.knots.front();
+  if ((first.q - q_throw0).cwiseAbs().maxCoeff() > 1e-9 || first.qd.cwiseAbs().maxCoeff() > 1e-9) {
+    throw InputError("the throw plan does not start at rest at its q_start");
+  }
+  plan.throw_start_time_s = b.now_s() + kAccelerationRamp_s;
+  segment("throw");
+  const double lag_s = options.release_lag_s < 0.0 ? options.time_step_s : options.release_lag_s;
+  const JointTrajectory throw_traj(robot, throw_plan.joint_names, throw_plan.knots);
+  const double t_release_rel = throw_plan.duration_s;
+  const double t_command_rel = std::max(0.0, t_release_rel - lag_s);
+  bool command_added = false;
+  auto add_release_command = [&] {
+    const JointSample s = throw_traj.Sample(t_command_rel);
+    TrajectoryKnot& k = b.Add(plan.throw_start_time_s + t_command_rel, s.q, s.qd, s.qdd, "release");
+    k.gripper_width_m = grasp.open_width_m;
+    command_added = true;
+  };
+  for (size_t i = 0; i < throw_plan.knots.size(); ++i) {
+    TrajectoryKnot k = throw_plan.knots[i];
+    const double t_rel = k.t_s;
+    if (!command_added && t_rel > t_command_rel + 1e-12 && i > 0) {
+      plan.segments.back().end_time_s = plan.throw_start_time_s + t_command_rel;
+      add_release_command();
+      segment("release");
+    }
+    k.t_s = plan.throw_start_time_s + t_rel;
+    k.phase = i == 0 ? "throw" : (i + 1 == throw_plan.knots.size() ? "follow-through" : "");
+    k.gripper_width_m = std::numeric_limits<double>::quiet_NaN();
+    if (i + 1 == throw_plan.knots.size() && !command_added) {  // command at the release instant itself
+      k.phase = "release";
+      k.gripper_width_m = grasp.open_width_m;
+      b.knots().push_back(k);
+      plan.segments.back().end_time_s = k.t_s;
+      segment("release");
+      command_added = true;
+      continue;
+    }
+    b.knots().push_back(k);
+  }
+  plan.release_time_s = plan.throw_start_time_s + t_release_rel;
+  plan.release_command_time_s = plan.throw_start_time_s + t_command_rel;
+  close_segment();
+
+  // follow-through: first the hand drops away from the ring, then every joint stops.
+  segment("follow-through");
+  FollowThrough(robot, scene, grasp, throw_plan, plan.arm_q_indices, options, b);
+  close_segment();
+  plan.end_time_s = b.now_s();
+  plan.knots = std::move(b.knots());
+
+  const JointTrajectory whole = plan.Trajectory(robot);
+  plan.limit_violation = whole.CheckLimits(robot, options.time_step_s);
+  if (plan.limit_violation && !options.ignore_limits) {
+    throw PlanError("the plan breaks a limit: " + DescribeLimitViolation(*plan.limit_violation, robot) +
+                    " (plan with --ignore-limits to keep it anyway)");
+  }
+  plan.predicted = PredictLanding(throw_plan.X_WRing_release.translation(), throw_plan.v_release_W, scene.gravity_W,
+                                  options.time_step_s, scene.peg);
+  return plan;
+}
+
+TossPlan PlanToss(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
+                  const TossPlanOptions& options) {
+  const GraspPlan grasp = PlanGrasp(scene, robot, q_start, options.grasp);
+  const ThrowContext context = MakeThrowContext(scene, robot, grasp, options.grasp_style, options.time_step_s);
+  const ThrowPlan throw_plan = PlanThrow(context, options);
+  return AssembleTossPlan(scene, robot, q_start, grasp, throw_plan, options);
+}
+
+}  // namespace ringtoss

@@ -1,0 +1,95 @@
+#pragma once
+// The whole toss as one time-stamped joint trajectory of the arm, with gripper commands and phase
+// labels: pregrasp → grasp → close (squeeze with the force limit) → lift → pre-throw (a slow move
+// to the throw's start) → settle → throw → release (the fingers open) → follow-through (the arm
+// stops within its limits). Every move between two rests is a quintic from rest to rest (or
+// through Cartesian waypoints for the straight approach and lift) timed to stay within a fraction
+// of every joint's velocity and acceleration limit; the throw is the strategy's own trajectory.
+// The whole trajectory is checked against the limits; a plan that breaks one is refused with the
+// limit it breaks, unless ignore_limits (then the violation is kept in the plan).
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/model/robot_model.h"
+#include "core/planning/circular_throw.h"
+#include "core/planning/grasp_plan.h"
+#include "core/planning/projectile.h"
+#include "core/planning/sampled_throw.h"
+#include "core/planning/throw_plan.h"
+#include "core/scene/scene.h"
+#include "core/trajectory/joint_trajectory.h"
+
+namespace ringtoss {
+
+struct TossPlanOptions {
+  ThrowStrategy strategy = ThrowStrategy::kCircular;
+  GraspStyle grasp_style = GraspStyle::kPush;
+  GraspOptions grasp;
+  CircularThrowOptions circular;
+  SampledThrowOptions sampled;
+  bool ignore_limits = false;
+  // Moves other than the throw use at most these fractions of the joints' limits.
+  double move_velocity_fraction = 0.5;
+  double move_acceleration_fraction = 0.5;
+  double approach_speed_mps = 0.1;  // the pads' speed on the straight approach and lift
+  // The fingers close at this speed (the physics world's gripper speed), then the grasp settles.
+  double gripper_speed_mps = 0.05;
+  double close_settle_s = 0.3;
+  double prethrow_settle_s = 1.0;  // the study: let the ring settle before the throw
+  // The fingers are told to open this long before the release instant, so that they let go at it:
+  // the world applies a command at the first step at or after its time, and an opening finger
+  // stops squeezing in that step. < 0: one time step.
+  double release_lag_s = -1.0;
+  double time_step_s = 0.001;  // the simulator's step
+  // After the release the hand falls with the ring and backs off along the throw for this long
+  // (toss_plan.cpp: FollowThrough), then stops; 0: it just stops.
+  double drop_away_s = 0.15;
+  double drop_away_backoff_mps2 = 6.0;
+};
+
+struct PlanSegment {
+  std::string phase;
+  double start_time_s = 0.0;
+  double end_time_s = 0.0;
+};
+
+struct TossPlan {
+  TossPlanOptions options;
+  GraspPlan grasp;
+  ThrowPlan throw_plan;
+  std::vector<std::string> joint_names;    // the arm joints the trajectory commands
+  std::vector<int> arm_q_indices;
+  std::vector<TrajectoryKnot> knots;       // the whole toss (q, qd, qdd, gripper, phase)
+  std::vector<PlanSegment> segments;
+  double throw_start_time_s = 0.0;
+  double release_time_s = 0.0;             // the planned release instant (trajectory time)
+  double release_command_time_s = 0.0;     // when the fingers are told to open
+  double end_time_s = 0.0;
+  Eigen::Vector3d p_goal_W = Eigen::Vector3d::Zero();
+  LandingPrediction predicted;             // the planned release state's discrete flight
+  std::optional<LimitViolation> limit_violation;  // only with ignore_limits
+  JointTrajectory Trajectory(const RobotModel& robot) const { return JointTrajectory(robot, joint_names, knots); }
+};
+
+// The context the throw planners work in, for a ring held as `grasp` says, starting from its lift.
+ThrowContext MakeThrowContext(const Scene& scene, const RobotModel& robot, const GraspPlan& grasp,
+                              GraspStyle grasp_style, double time_step_s);
+
+// The arm's movable joints (every revolute joint: the fingers are prismatic), as q indices.
+std::vector<int> ArmQIndices(const RobotModel& robot);
+
+ThrowPlan PlanThrow(const ThrowContext& context, const TossPlanOptions& options);
+
+// Puts grasp and throw together into the whole toss from q_start. Throws PlanError for a limit
+// the trajectory would break (unless options.ignore_limits).
+TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
+                          const GraspPlan& grasp, const ThrowPlan& throw_plan, const TossPlanOptions& options);
+
+// PlanGrasp, PlanThrow and AssembleTossPlan in one.
+TossPlan PlanToss(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
+                  const TossPlanOptions& options);
+
+}  // namespace ringtoss
