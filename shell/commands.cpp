@@ -10,6 +10,7 @@ CommandTable BuildCommandTable() {
   RegisterKinematicsCommands(table);
   RegisterPhysicsCommands(table);
   RegisterIkCommands(table);
+  RegisterPlanCommands(table);
   return table;
 }
 

@@ -9,7 +9,9 @@
 #include <optional>
 #include <string>
 
+#include "core/execution/toss_execution.h"
 #include "core/physics/physics_world.h"
+#include "core/planning/toss_plan.h"
 #include "core/scene/scene_state.h"
 #include "shell/command_table.h"
 
@@ -33,6 +35,17 @@ struct Session {
     std::optional<double> spinning_m, rolling_m;
   };
   std::map<SceneBody, FrictionOverride> friction_overrides;
+  // The planner's results: a grasp (plan grasp), the whole toss (plan throw / plan), the last
+  // execution of it. Each remembers the scene and joint positions it was planned from, so a plan
+  // made before the scene changed is refused rather than run on the wrong scene.
+  struct Planned {
+    Scene scene;
+    Eigen::VectorXd q;
+  };
+  std::optional<GraspPlan> grasp;
+  std::optional<TossPlan> plan;
+  std::optional<Planned> planned_from;
+  std::optional<ExecutionReport> execution;
   // Relative paths in commands resolve against the folder of the file being run (empty: cwd).
   std::filesystem::path base_dir;
   int source_depth = 0;

@@ -18,6 +18,7 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 // per metre of radius against the centripetal ω² at release: 1/(2θ) of it, 16 % at half a turn.
 // More travel barely lowers the grasp's load and lengthens the throw and the pre-throw.
 constexpr double kDefaultMaxTravel_rad = std::numbers::pi;
+constexpr int kIkAttempts = 40;
 
 struct JointAxis {
   Eigen::Vector3d point_W;
@@ -73,16 +74,32 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
 
   PoseIkSolver solver(robot, context.ring_in_hand, scene.robot.X_WBase);
   PoseIkOptions ik;
+  // A fixed number of attempts, not a wall-clock budget, so the plan is the same on a busy machine;
+  // the time budget is only a backstop.
   ik.timeout_ms = options.ik_timeout_ms;
+  ik.max_attempts = kIkAttempts;
   ik.rng_seed = options.rng_seed;
   // The release pose to roundoff, so that the tangent passes through the goal exactly.
   PoseIkOptions release_ik = ik;
   release_ik.tol_m = 1e-9;
   release_ik.tol_rad = 1e-9;
 
-  // Why each radius and direction failed; the message gives the preferred (first) radius's.
-  std::vector<std::string> reasons;
+  // Why candidates failed: the message gives the first reason of the furthest stage reached
+  // (0 geometry, 1 joint rate, 2 IK, 3 travel and limits after IK), the nearest miss.
   std::string why_not;
+  int stage = 0;
+  std::string best_reason;
+  int best_stage = -1;
+  int failures = 0;
+  auto note = [&] {
+    if (why_not.empty()) return;
+    ++failures;
+    if (stage > best_stage) {
+      best_stage = stage;
+      best_reason = why_not;
+    }
+    why_not.clear();
+  };
   std::optional<ThrowPlan> best;
   // Candidate (height, radius) pairs, slowest joint rate first: a slower throw loads the grasp less.
   struct Candidate {
@@ -113,8 +130,8 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
     const double radius_m = candidate.radius_m;
     const double release_height_m = candidate.height_m;
     for (double direction : {+1.0, -1.0}) {  // about +axis (counter-clockwise seen along it) or −axis
-      if (!why_not.empty()) reasons.push_back(why_not);
-      why_not.clear();
+      note();
+      stage = 0;
       // The axis as posed at the seed; joints before this one do not move during the throw, so it
       // stays put. It must be vertical for a level, horizontal circle.
       const JointAxis axis = AxisAt(context, *joint_index, context.q_seed);
@@ -147,6 +164,7 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
         why_not = std::string(e.what()) + " (release height " + ShortestText(release_height_m) + " m)";
         continue;
       }
+      stage = 1;
       const double speed_mps = tangent_length_m / flight_time_s;
       const double rate_rad_s = direction * axis_sign * speed_mps / radius_m;  // joint velocity
       if (std::abs(rate_rad_s) > joint.limits.velocity) {
@@ -155,6 +173,7 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
                   FixedText(joint.limits.velocity, 4) + " rad/s";
         continue;
       }
+      stage = 2;
       // The held ring at release: axis up, +x (centre → pinch) against the motion when pushing.
       const Eigen::Vector3d x_W = context.grasp_style == GraspStyle::kPush ? -tangent_W : tangent_W;
       PoseIkResult release;
@@ -171,10 +190,11 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
       if (!release.solved) {
         why_not = "the release at radius " + ShortestText(radius_m) + " m, height " +
                   ShortestText(release_height_m) + " m is out of reach (best IK attempt " +
-                  ShortestText(release.position_error_m) + " m, " + ShortestText(release.orientation_error_rad) +
+                  FixedText(release.position_error_m, 4) + " m, " + FixedText(release.orientation_error_rad, 4) +
                   " rad off)";
         continue;
       }
+      stage = 3;
       const Eigen::VectorXd& q_r = release.q;
       // Room: travel back from the release, stopping distance beyond it.
       const double omega = std::abs(rate_rad_s);
@@ -280,11 +300,9 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
     }
     if (best) return *best;
   }
-  if (!why_not.empty()) reasons.push_back(why_not);
-  std::string message = "no circular throw about " + joint.name + " works: ";
-  for (size_t i = 0; i < reasons.size() && i < 2; ++i) message += (i ? "; " : "") + reasons[i];
-  if (reasons.size() > 2) message += " (and " + std::to_string(reasons.size() - 2) + " more)";
-  throw PlanError(message);
+  note();
+  throw PlanError("no circular throw about " + joint.name + " works (" + std::to_string(failures) +
+                  " candidate releases tried); the nearest: " + best_reason);
 }
 
 }  // namespace ringtoss

@@ -35,7 +35,7 @@ struct CircularThrowOptions {
   double limit_margin_rad = 0.05;
   // The follow-through stops the joint at this fraction of its acceleration limit.
   double follow_through_acceleration_fraction = 0.8;
-  double ik_timeout_ms = 30.0;  // per IK solve
+  double ik_timeout_ms = 1000.0;  // per IK solve, a backstop: each solve makes at most 40 attempts
   std::uint64_t rng_seed = 0;
 };
 

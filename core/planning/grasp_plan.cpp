@@ -130,6 +130,7 @@ GraspPlan PlanGrasp(const Scene& scene, const RobotModel& robot, const Eigen::Ve
   PoseIkSolver solver(robot, plan.ring_in_hand, scene.robot.X_WBase);
   PoseIkOptions ik;
   ik.timeout_ms = options.ik_timeout_ms;
+  ik.max_attempts = 40;  // a fixed count, not the clock, decides: the same grasp on a busy machine
   ik.rng_seed = options.rng_seed;
   ik.seed = IkSeed::kCurrent;
   double best_error_m = std::numeric_limits<double>::infinity();

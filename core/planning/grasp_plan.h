@@ -31,7 +31,7 @@ struct GraspOptions {
   // Pinch azimuths tried (rad, ring frame); empty: every 15°, nearest the robot first. A dented
   // ring is pinched at its notch (β = 0) only.
   std::vector<double> azimuths_rad;
-  double ik_timeout_ms = 50.0;
+  double ik_timeout_ms = 1000.0;  // backstop; each solve makes at most 40 attempts
   std::uint64_t rng_seed = 0;
 };
 

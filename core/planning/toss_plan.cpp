@@ -99,7 +99,8 @@ std::vector<Eigen::VectorXd> StraightLine(const RobotModel& robot, const Scene& 
                                           const KnotBuilder& b) {
   PoseIkSolver solver(robot, grasp.ring_in_hand, scene.robot.X_WBase);
   PoseIkOptions ik;
-  ik.timeout_ms = 50.0;
+  ik.timeout_ms = 1000.0;
+  ik.max_attempts = 40;
   std::vector<Eigen::VectorXd> out;
   Eigen::VectorXd seed = q_from;
   for (int i = 1; i < pieces; ++i) {

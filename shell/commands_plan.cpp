@@ -1,0 +1,467 @@
+// plan grasp, plan throw, plan, show plan, execute, toss, report, export trajectory, export flight.
+// Each parses its arguments, calls core (core/planning, core/execution) and prints fixed-precision
+// `key: value` lines.
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <ostream>
+#include <sstream>
+
+#include "core/analysis/launch.h"
+#include "core/errors.h"
+#include "core/math/pose.h"
+#include "core/trajectory/trajectory_csv.h"
+#include "shell/commands.h"
+#include "shell/format.h"
+#include "shell/session.h"
+
+namespace ringtoss::shell {
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+std::vector<OptionSpec> PlanOptionSpecs() {
+  return {{.name = "--strategy", .kind = ArgKind::kChoice, .value_name = "circular|sampled", .choices = {"circular", "sampled"}},
+          {.name = "--joint", .kind = ArgKind::kJoint, .value_name = "NAME"},
+          {.name = "--travel", .kind = ArgKind::kNumber, .value_name = "DEG"},
+          {.name = "--grasp", .kind = ArgKind::kChoice, .value_name = "push|sling", .choices = {"push", "sling"}},
+          {.name = "--ignore-limits", .takes_value = false}};
+}
+
+const char* const kPlanOptionsHelp =
+    "Options: --strategy circular|sampled (default circular: one joint turns, the study's best;\n"
+    "sampled: the study's Algorithm 1, release positions sampled near the robot and a spline\n"
+    "trajectory optimised with NLopt), --joint NAME (the circular throw's joint, default\n"
+    "iiwa_joint_1), --travel DEG (its angular travel; default as much of its range as is left,\n"
+    "up to half a turn), --grasp push|sling (the gripper behind the ring along the throw, or\n"
+    "ahead of it; default push), --ignore-limits (keep a plan that breaks a joint limit).";
+
+TossPlanOptions OptionsFromArgs(const Session& session, const Args& args) {
+  TossPlanOptions o;
+  o.time_step_s = session.time_step_overridden ? session.physics_settings.time_step_s
+                                               : session.scene->scene().time_step_s;
+  o.gripper_speed_mps = session.physics_settings.gripper_speed_mps;
+  if (args.has("--strategy")) o.strategy = ParseThrowStrategy(args.word("--strategy"));
+  if (args.has("--joint")) o.circular.joint_name = args.word("--joint");
+  if (args.has("--travel")) {
+    const double travel_deg = args.number("--travel");
+    if (!(travel_deg > 0.0) || travel_deg > 720.0) {
+      throw InputError("--travel must be > 0 and <= 720 deg, got " + Fixed(travel_deg));
+    }
+    o.circular.travel_rad = travel_deg * kRadPerDeg;
+  }
+  if (args.has("--grasp")) o.grasp_style = ParseGraspStyle(args.word("--grasp"));
+  o.ignore_limits = args.flag("--ignore-limits");
+  return o;
+}
+
+bool SameScene(const Scene& a, const Scene& b) {
+  auto same = [](const Eigen::Isometry3d& x, const Eigen::Isometry3d& y) { return x.isApprox(y, 1e-12); };
+  return same(a.ring.X_WRing, b.ring.X_WRing) && same(a.peg.X_WCylinder, b.peg.X_WCylinder) &&
+         same(a.platform.X_WBox, b.platform.X_WBox) && same(a.robot.X_WBase, b.robot.X_WBase) &&
+         a.source_path == b.source_path;
+}
+
+// The plan, if it was made from the scene and joints as they are now.
+const TossPlan& RequireCurrentPlan(Session& session) {
+  const SceneState& state = session.RequireScene();
+  if (!session.plan) throw InputError("no plan yet: run 'plan' (or 'plan grasp' and 'plan throw') first");
+  if (!session.planned_from || !SameScene(session.planned_from->scene, state.scene()) ||
+      !session.planned_from->q.isApprox(state.q(), 0.0)) {
+    throw InputError("the scene or the joints changed since the plan was made: plan again");
+  }
+  return *session.plan;
+}
+
+std::string Deg(double rad) { return Fixed(rad / kRadPerDeg, 3); }
+
+void PrintGrasp(std::ostream& out, const GraspPlan& g) {
+  out << "grasp.azimuth_deg: " << Deg(g.azimuth_rad) << "\n"
+      << "grasp.flipped: " << (g.flipped ? "yes" : "no") << "\n"
+      << "grasp.pinch_frame: " << PoseText(g.X_WHeld_grasp) << "\n"
+      << "grasp.pregrasp_frame: " << PoseText(g.X_WHeld_pregrasp) << "\n"
+      << "grasp.lift_frame: " << PoseText(g.X_WHeld_lift) << "\n"
+      << "grasp.open_width_m: " << Fixed(g.open_width_m) << "\n"
+      << "grasp.ring_width_m: " << Fixed(g.ring_width_m) << "\n"
+      << "grasp.candidates_tried: " << g.candidates_tried << "\n";
+}
+
+void PrintPlan(std::ostream& out, const TossPlan& p, const RobotModel& robot) {
+  const ThrowPlan& t = p.throw_plan;
+  out << "strategy: " << ThrowStrategyName(t.strategy) << "\n"
+      << "grasp_style: " << GraspStyleName(t.grasp_style) << "\n";
+  for (const PlanSegment& s : p.segments) {
+    out << "segment: " << s.phase << " " << Fixed(s.start_time_s) << " " << Fixed(s.end_time_s) << "\n";
+  }
+  if (t.circle) {
+    const ThrowCircle& c = *t.circle;
+    out << "circle.joint: " << c.joint_name << "\n"
+        << "circle.centre_m: " << FixedList(c.centre_W) << "\n"
+        << "circle.radius_m: " << Fixed(c.radius_m) << "\n"
+        << "circle.travel_deg: " << Deg(c.travel_rad) << "\n"
+        << "circle.joint_rate_radps: " << Fixed(c.joint_rate_rad_s) << "\n"
+        << "circle.joint_acceleration_radps2: " << Fixed(c.joint_acceleration_rad_s2) << "\n"
+        << "circle.T_cv_s: " << Fixed(c.constant_velocity_duration_s) << "\n"
+        << "circle.T_ca_s: " << Fixed(c.constant_acceleration_duration_s) << "\n"
+        << "circle.tangent_length_m: " << Fixed(c.tangent_length_m) << "\n"
+        << "circle.tangent_miss_m: " << Fixed(c.tangent_miss_m) << "\n";
+  }
+  if (t.sampled) {
+    const SampledThrowStats& s = *t.sampled;
+    out << "sampled.samples: " << s.samples << "\n"
+        << "sampled.ik_failures: " << s.ik_failures << "\n"
+        << "sampled.tries: " << s.optimizations << "\n"
+        << "sampled.successes: " << s.successes << "\n";
+  }
+  out << "release_time_s: " << Fixed(p.release_time_s) << "\n"
+      << "release_command_time_s: " << Fixed(p.release_command_time_s) << "\n"
+      << "release_position_m: " << FixedList(Eigen::Vector3d(t.X_WRing_release.translation())) << "\n"
+      << "release_velocity_mps: " << FixedList(t.v_release_W) << "\n"
+      << "release_angular_velocity_radps: " << FixedList(t.w_release_W) << "\n"
+      << "flight_time_s: " << Fixed(t.flight_time_s) << "\n"
+      << "peg_top_m: " << FixedList(p.p_goal_W) << "\n";
+  if (p.predicted.crossing) {
+    out << "predicted_landing_m: " << FixedList(p.predicted.crossing->p_W) << "\n";
+  } else {
+    out << "predicted_landing_m: none (never descends through the peg-top height)\n";
+  }
+  out << "planned_landing_error_m: " << Fixed(p.predicted.landing_error_m) << "\n"
+      << "end_time_s: " << Fixed(p.end_time_s) << "\n"
+      << "limits: "
+      << (p.limit_violation ? "broken: " + DescribeLimitViolation(*p.limit_violation, robot) : std::string("within"))
+      << "\n";
+}
+
+// Why a toss missed, or "" when it landed over the peg.
+std::string MissReason(const TossPlan& p, const ExecutionReport& r) {
+  if (r.over_peg.over_peg) return "";
+  std::ostringstream why;
+  if (!r.released) {
+    why << "the ring never left the fingers";
+  } else if (r.dropped_early) {
+    why << "the ring slipped out of the grasp at t = " << Fixed(r.release_time_s) << " s, before the release at "
+        << Fixed(p.release_time_s) << " s";
+  } else if (r.robot_touched_after_release) {
+    why << "the robot (" << r.robot_touch_link << ") touched the ring after the release, at t = "
+        << Fixed(r.robot_touch_time_s) << " s";
+  } else if (r.max_slip_m > 0.005) {
+    why << "the ring slid " << Fixed(r.max_slip_m) << " m in the grasp before the release";
+  } else if (std::isnan(r.landing_error_m)) {
+    why << "the ring never came down through the peg-top height";
+  } else {
+    why << "the ring crossed the peg-top height " << Fixed(r.landing_error_m)
+        << " m from its centre (planned " << Fixed(p.predicted.landing_error_m) << " m)";
+  }
+  why << "; " << r.over_peg.reason;
+  return why.str();
+}
+
+struct ReportEntry {
+  std::string key;
+  std::string text;        // as printed
+  std::string json_value;  // a JSON value
+};
+
+std::string JsonString(const std::string& s) {
+  std::ostringstream out;
+  out << '"';
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out << '\\';
+    out << ch;
+  }
+  out << '"';
+  return out.str();
+}
+
+std::string JsonList(const Eigen::Vector3d& v) {
+  std::ostringstream out;  // (a stream: GCC 12 warns falsely on "[" + std::string)
+  out << "[" << Fixed(v.x()) << ", " << Fixed(v.y()) << ", " << Fixed(v.z()) << "]";
+  return out.str();
+}
+
+std::string JsonNumber(double v) { return std::isfinite(v) ? Fixed(v) : "null"; }
+
+std::vector<ReportEntry> ReportEntries(const TossPlan& p, const ExecutionReport& r) {
+  const ThrowPlan& t = p.throw_plan;
+  const Eigen::Vector3d p_release = r.release_state.X_WRing.translation();
+  const std::string miss = MissReason(p, r);
+  std::vector<ReportEntry> e;
+  auto num = [&](const std::string& k, double v) { e.push_back({k, Fixed(v), JsonNumber(v)}); };
+  auto vec = [&](const std::string& k, const Eigen::Vector3d& v) { e.push_back({k, FixedList(v), JsonList(v)}); };
+  auto yes = [&](const std::string& k, bool b) { e.push_back({k, b ? "yes" : "no", b ? "true" : "false"}); };
+  auto str = [&](const std::string& k, const std::string& s) { e.push_back({k, s, JsonString(s)}); };
+  str("strategy", ThrowStrategyName(t.strategy));
+  str("grasp_style", GraspStyleName(t.grasp_style));
+  yes("ideal_grasp", r.ideal_grasp);
+  num("planned_release_time_s", p.release_time_s);
+  num("release_time_s", r.release_time_s);
+  vec("planned_release_position_m", Eigen::Vector3d(t.X_WRing_release.translation()));
+  vec("release_position_m", p_release);
+  vec("planned_release_velocity_mps", t.v_release_W);
+  vec("release_velocity_mps", r.release_state.v_WRing);
+  num("planned_landing_error_m", p.predicted.landing_error_m);
+  if (r.crossing) {
+    vec("landing_point_m", r.crossing->p_W);
+  } else {
+    e.push_back({"landing_point_m", "none", "null"});
+  }
+  num("landing_error_m", r.landing_error_m);
+  yes("over_peg", r.over_peg.over_peg);
+  num("max_slip_m", r.max_slip_m);
+  num("max_slip_rotation_rad", r.max_slip_rotation_rad);
+  yes("robot_touched_after_release", r.robot_touched_after_release);
+  yes("rested", r.rested);
+  str("final_pose", PoseText(r.final_state.X_WRing));
+  str("over_peg_reason", r.over_peg.reason);
+  str("miss_reason", miss.empty() ? "none" : miss);
+  return e;
+}
+
+void PrintReport(std::ostream& out, const TossPlan& p, const ExecutionReport& r, bool json) {
+  const std::vector<ReportEntry> entries = ReportEntries(p, r);
+  if (!json) {
+    for (const ReportEntry& e : entries) out << e.key << ": " << e.text << "\n";
+    return;
+  }
+  out << "{";
+  for (size_t i = 0; i < entries.size(); ++i) {
+    out << (i ? ", " : "") << JsonString(entries[i].key) << ": " << entries[i].json_value;
+  }
+  out << "}\n";
+}
+
+void StorePlan(Session& session, TossPlan plan) {
+  const SceneState& state = *session.scene;
+  session.plan = std::move(plan);
+  session.planned_from = Session::Planned{state.scene(), state.q()};
+  session.execution.reset();
+}
+
+void PlanGraspCommand(CommandContext& c) {
+  const SceneState& state = c.session.RequireScene();
+  GraspPlan grasp = PlanGrasp(state.scene(), state.robot(), state.q());
+  PrintGrasp(c.session.out, grasp);
+  c.session.grasp = std::move(grasp);
+  c.session.plan.reset();
+  c.session.planned_from = Session::Planned{state.scene(), state.q()};
+}
+
+void PlanThrowCommand(CommandContext& c) {
+  const SceneState& state = c.session.RequireScene();
+  const TossPlanOptions options = OptionsFromArgs(c.session, c.args);
+  const bool grasp_current = c.session.grasp && c.session.planned_from &&
+                             SameScene(c.session.planned_from->scene, state.scene()) &&
+                             c.session.planned_from->q.isApprox(state.q(), 0.0);
+  const GraspPlan grasp = grasp_current ? *c.session.grasp : PlanGrasp(state.scene(), state.robot(), state.q());
+  const ThrowContext context = MakeThrowContext(state.scene(), state.robot(), grasp, options.grasp_style, options.time_step_s);
+  const ThrowPlan throw_plan = PlanThrow(context, options);
+  TossPlan plan = AssembleTossPlan(state.scene(), state.robot(), state.q(), grasp, throw_plan, options);
+  PrintPlan(c.session.out, plan, state.robot());
+  c.session.grasp = grasp;
+  StorePlan(c.session, std::move(plan));
+}
+
+void PlanCommand(CommandContext& c) {
+  const SceneState& state = c.session.RequireScene();
+  TossPlan plan = PlanToss(state.scene(), state.robot(), state.q(), OptionsFromArgs(c.session, c.args));
+  PrintGrasp(c.session.out, plan.grasp);
+  PrintPlan(c.session.out, plan, state.robot());
+  c.session.grasp = plan.grasp;
+  StorePlan(c.session, std::move(plan));
+}
+
+void ShowPlanCommand(CommandContext& c) {
+  const TossPlan& plan = RequireCurrentPlan(c.session);
+  PrintGrasp(c.session.out, plan.grasp);
+  PrintPlan(c.session.out, plan, c.session.scene->robot());
+}
+
+void Execute(Session& session, bool ideal_grasp) {
+  const TossPlan& plan = RequireCurrentPlan(session);
+  session.ResetWorld();  // the plan starts from the scene
+  ExecutionOptions options;
+  options.ideal_grasp = ideal_grasp;
+  session.execution = ExecuteTossPlan(*session.world, session.scene->scene(), session.scene->robot(), plan, options);
+}
+
+void ExecuteCommand(CommandContext& c) {
+  Execute(c.session, c.args.flag("--ideal-grasp"));
+  PrintReport(c.session.out, *c.session.plan, *c.session.execution, false);
+}
+
+void TossCommand(CommandContext& c) {
+  const SceneState& state = c.session.RequireScene();
+  TossPlan plan = PlanToss(state.scene(), state.robot(), state.q(), OptionsFromArgs(c.session, c.args));
+  c.session.grasp = plan.grasp;
+  StorePlan(c.session, std::move(plan));
+  Execute(c.session, c.args.flag("--ideal-grasp"));
+  PrintReport(c.session.out, *c.session.plan, *c.session.execution, c.args.flag("--json"));
+}
+
+void ReportCommand(CommandContext& c) {
+  const TossPlan& plan = RequireCurrentPlan(c.session);
+  if (!c.session.execution) throw InputError("nothing executed yet: run 'execute' or 'toss' first");
+  PrintReport(c.session.out, plan, *c.session.execution, c.args.flag("--json"));
+}
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+void ExportTrajectoryCommand(CommandContext& c) {
+  const TossPlan& plan = RequireCurrentPlan(c.session);
+  const std::string& file = c.args.word("FILE");
+  const std::filesystem::path path = c.session.ResolvePath(file);
+  const JointTrajectory trajectory = plan.Trajectory(c.session.scene->robot());
+  const double period_s = plan.options.time_step_s;
+  if (EndsWith(file, ".csv")) {
+    WriteTrajectoryCsv(path, trajectory, c.session.scene->scene().source_path.filename().string(), period_s);
+  } else if (EndsWith(file, ".json")) {
+    WriteTrajectoryJson(path, trajectory, period_s);
+  } else {
+    throw InputError("FILE must end in .csv or .json, got '" + file + "'");
+  }
+  c.session.out << "exported " << trajectory.knots().size() << " knots, " << Fixed(trajectory.duration_s())
+                << " s, sampled every " << Fixed(period_s) << " s to " << file << "\n";
+}
+
+void ExportFlightCommand(CommandContext& c) {
+  RequireCurrentPlan(c.session);
+  if (!c.session.execution) throw InputError("nothing executed yet: run 'execute' or 'toss' first");
+  const std::string& file = c.args.word("FILE");
+  if (!EndsWith(file, ".csv")) throw InputError("FILE must end in .csv, got '" + file + "'");
+  const ExecutionReport& r = *c.session.execution;
+  std::ostringstream text;
+  text << "# ringtoss ring flight, scene " << c.session.scene->scene().source_path.filename().string()
+       << (r.ideal_grasp ? ", ideal grasp" : ", real grasp") << "\n"
+       << "# units: s; m (ring centre, world); rad (roll pitch yaw about fixed x y z); m/s; rad/s\n"
+       << "time_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,vx_mps,vy_mps,vz_mps,wx_radps,wy_radps,wz_radps\n";
+  for (const FlightSample& s : r.flight) {
+    const Eigen::Vector3d p = s.state.X_WRing.translation();
+    const Eigen::Vector3d rpy = RpyFromRotation(s.state.X_WRing.linear());
+    text << Fixed(s.t_s) << "," << Fixed(p.x(), 9) << "," << Fixed(p.y(), 9) << "," << Fixed(p.z(), 9) << ","
+         << Fixed(rpy.x(), 9) << "," << Fixed(rpy.y(), 9) << "," << Fixed(rpy.z(), 9) << ","
+         << Fixed(s.state.v_WRing.x(), 9) << "," << Fixed(s.state.v_WRing.y(), 9) << "," << Fixed(s.state.v_WRing.z(), 9)
+         << "," << Fixed(s.state.w_WRing.x(), 9) << "," << Fixed(s.state.w_WRing.y(), 9) << ","
+         << Fixed(s.state.w_WRing.z(), 9) << "\n";
+  }
+  const std::filesystem::path path = c.session.ResolvePath(file);
+  std::ofstream out(path, std::ios::binary);
+  out << text.str();
+  out.close();
+  if (!out) throw InputError(file, "cannot write the file");
+  c.session.out << "exported " << r.flight.size() << " flight samples to " << file << "\n";
+}
+
+void LaunchPlannedCommand(CommandContext& c) {
+  const TossPlan& plan = RequireCurrentPlan(c.session);
+  c.session.ResetWorld();
+  RingState start;
+  start.X_WRing = plan.throw_plan.X_WRing_release;
+  start.v_WRing = plan.throw_plan.v_release_W;
+  start.w_WRing = plan.throw_plan.w_release_W;
+  const Scene& scene = c.session.scene->scene();
+  const double timeout_s = c.args.has("--timeout") ? c.args.number("--timeout") : 10.0;
+  const LaunchReport r = LaunchRing(*c.session.world, scene, start, timeout_s);
+  std::ostream& out = c.session.out;
+  auto crossing = [](const std::optional<HeightCrossing>& x) {
+    return x ? "t_s " + Fixed(x->t_s) + " p_m " + FixedList(x->p_W) : std::string("none");
+  };
+  out << "launch.pose: " << PoseText(start.X_WRing) << "\n"
+      << "launch.v0_mps: " << FixedList(start.v_WRing) << "\n"
+      << "launch.w0_radps: " << FixedList(start.w_WRing) << "\n"
+      << "predicted_crossing: " << crossing(r.predicted_crossing) << "\n"
+      << "crossing: " << crossing(r.crossing) << "\n"
+      << "planned_landing_error_m: " << Fixed(plan.predicted.landing_error_m) << "\n"
+      << "predicted_landing_error_m: " << Fixed(r.predicted_landing_error_m) << "\n"
+      << "landing_error_m: " << Fixed(r.landing_error_m) << "\n"
+      << "rest: " << (r.rested ? "yes" : "no (timeout)") << "\n"
+      << "final.pose: " << PoseText(r.final_state.X_WRing) << "\n"
+      << "over_peg: " << (r.over_peg.over_peg ? "yes" : "no") << " (" << r.over_peg.reason << ")\n";
+}
+
+}  // namespace
+
+void RegisterPlanCommands(CommandTable& table) {
+  table.Add({.name = "plan grasp",
+             .summary = "choose the grasp of the ring: pinch point, pregrasp, grasp and lift poses",
+             .help = "An antipodal grasp across the ring's tube: the pads press on the tube's flat faces, the\n"
+                     "ring's centre beyond the pads along the fingers. Tries pinch points on the tube where the\n"
+                     "lower pad can pass beside the platform, nearest the robot first, and both finger sides;\n"
+                     "the first that IK reaches (pregrasp, grasp and lift) wins. Frames are the held ring's.",
+             .handler = PlanGraspCommand});
+  table.Add({.name = "plan throw",
+             .options = PlanOptionSpecs(),
+             .summary = "plan the throw for the grasp (planned first if needed) and the whole toss",
+             .help = std::string("Plans the throw and puts the whole toss together: pregrasp, grasp, close, lift,\n"
+                                 "pre-throw, settle, throw, release, follow-through. ") +
+                     kPlanOptionsHelp,
+             .handler = PlanThrowCommand});
+  table.Add({.name = "plan",
+             .options = PlanOptionSpecs(),
+             .summary = "plan everything: grasp, throw, release and follow-through",
+             .help = std::string("'plan grasp' then 'plan throw'. ") + kPlanOptionsHelp,
+             .handler = PlanCommand});
+  table.Add({.name = "show plan",
+             .summary = "the plan's segments, release state and predicted landing",
+             .help = "Prints the grasp, the segments (phase, start and end time in s), the throw (circle or\n"
+                     "sampling statistics), the planned release state, and the landing the simulator's\n"
+                     "discrete flight predicts from it (point and error at the peg-top height).",
+             .handler = ShowPlanCommand});
+  table.Add({.name = "execute",
+             .options = {{.name = "--ideal-grasp", .takes_value = false}},
+             .summary = "run the plan in the physics world from the scene's start and report",
+             .help = "Rebuilds the world from the scene and follows the plan. --ideal-grasp welds the ring to\n"
+                     "the hand once the fingers have closed and lets go exactly at the planned release (the\n"
+                     "planner's own accuracy); without it only contact and friction hold the ring. Prints\n"
+                     "what 'report' prints.",
+             .handler = ExecuteCommand});
+  table.Add({.name = "toss",
+             .options = [] {
+               std::vector<OptionSpec> o = PlanOptionSpecs();
+               o.push_back({.name = "--ideal-grasp", .takes_value = false});
+               o.push_back({.name = "--json", .takes_value = false});
+               return o;
+             }(),
+             .summary = "plan, execute and report in one",
+             .help = std::string("'plan', then 'execute', then 'report'. ") + kPlanOptionsHelp,
+             .handler = TossCommand});
+  table.Add({.name = "report",
+             .options = {{.name = "--json", .takes_value = false}},
+             .summary = "the last execution: release, landing, over the peg, slip, and why it missed",
+             .help = std::string(
+                         "key: value lines (or one JSON object with --json): strategy, grasp_style, ideal_grasp,\n"
+                         "the planned and measured release time, position and velocity (the measured release is\n"
+                         "the last step the ring touched the fingers), planned_landing_error_m, landing_point_m\n"
+                         "and landing_error_m (where the centre descended through the peg-top height, and its\n"
+                         "distance to the peg-top centre), over_peg, max_slip_m and max_slip_rotation_rad (the\n"
+                         "ring against the hand from the end of the close to the release command), whether the\n"
+                         "robot touched the ring after the release, the final pose, and miss_reason. Over the\n"
+                         "peg means:\n") +
+                     kOverPegDefinition,
+             .handler = ReportCommand});
+  table.Add({.name = "launch planned",
+             .options = {{.name = "--timeout", .kind = ArgKind::kNumber, .value_name = "S"}},
+             .summary = "free-flight check of the plan: launch the ring from its planned release state",
+             .help = "Rebuilds the world from the scene, puts the ring, free of the gripper, in the plan's\n"
+                     "release pose with its release velocity and angular velocity, and simulates until it\n"
+                     "rests (or --timeout S, default 10 s), like 'launch ring'. The landing error is then the\n"
+                     "flight's alone: no grasp, no release.",
+             .handler = LaunchPlannedCommand});
+  table.Add({.name = "export trajectory",
+             .args = {{.name = "FILE", .kind = ArgKind::kPath}},
+             .summary = "write the plan's joint trajectory (.csv or .json)",
+             .help = "Sampled every time step. .csv: docs/trajectory-csv.md (a # header with units and scene,\n"
+                     "time_s, phase, each arm joint's position, velocity and acceleration, the gripper\n"
+                     "command); .json: shaped like a ROS trajectory_msgs/JointTrajectory.",
+             .handler = ExportTrajectoryCommand});
+  table.Add({.name = "export flight",
+             .args = {{.name = "FILE", .kind = ArgKind::kPath}},
+             .summary = "write the ring's state during the last execution's flight (.csv)",
+             .help = "One row per time step from the release until the ring rested: time_s, the centre's\n"
+                     "position, roll-pitch-yaw, linear and angular velocity (SI units, world frame).",
+             .handler = ExportFlightCommand});
+}
+
+}  // namespace ringtoss::shell
