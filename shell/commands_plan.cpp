@@ -211,6 +211,9 @@ std::vector<ReportEntry> ReportEntries(const TossPlan& p, const ExecutionReport&
   num("max_slip_m", r.max_slip_m);
   num("max_slip_rotation_rad", r.max_slip_rotation_rad);
   yes("robot_touched_after_release", r.robot_touched_after_release);
+  if (r.robot_touched_after_release) {
+    str("robot_touch", r.robot_touch_link + " at t = " + Fixed(r.robot_touch_time_s) + " s");
+  }
   yes("rested", r.rested);
   str("final_pose", PoseText(r.final_state.X_WRing));
   str("over_peg_reason", r.over_peg.reason);
