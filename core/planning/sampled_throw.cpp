@@ -46,6 +46,8 @@
 
 #include "core/planning/sampled_throw.h"
 
+#include "core/planning/projectile.h"
+
 #include <nlopt.h>
 
 #include <algorithm>
@@ -97,14 +99,6 @@ constexpr int kIkAttempts = 8;
 constexpr double kVerifyPosition_m = 1e-4;
 constexpr double kVerifyOrientation_rad = 1e-3;
 constexpr double kVerifyVelocity_m_s = 1e-3;
-
-// v0 whose discrete (symplectic Euler, step h) flight from p_init passes through p_goal after T:
-// the parabola's v0 = (p_goal − p_init)/T − ½ g T, minus ½ g h (core/planning/projectile.h; kept
-// local until projectile.cpp is in this branch).
-Vector3d DiscreteFlightReleaseVelocity(const Vector3d& p_init_W, const Vector3d& p_goal_W, const Vector3d& g_W,
-                                       double flight_time_s, double h_s) {
-  return (p_goal_W - p_init_W) / flight_time_s - 0.5 * g_W * flight_time_s - 0.5 * g_W * h_s;
-}
 
 // Quintic Hermite basis on s ∈ [0, 1] and its first two derivatives in s, ordered
 // (p0, v0, a0, p1, v1, a1): q(s) = H0 p0 + h H1 v0 + h² H2 a0 + H3 p1 + h H4 v1 + h² H5 a1.
@@ -510,7 +504,7 @@ ThrowPlan PlanSampledThrow(const ThrowContext& context, const SampledThrowOption
     const Vector3d p_r_W = p_WBase + Vector3d(r_m * std::cos(azimuth_rad), r_m * std::sin(azimuth_rad), z_m);
 
     // 2–3. Release velocity and the ring's release pose.
-    const Vector3d v_r_W = DiscreteFlightReleaseVelocity(p_r_W, context.p_goal_W, scene.gravity_W,
+    const Vector3d v_r_W = DiscreteReleaseVelocity(p_r_W, context.p_goal_W, scene.gravity_W,
                                                           options.flight_time_s, context.time_step_s);
     Vector3d throw_dir_W(v_r_W.x(), v_r_W.y(), 0.0);
     if ((context.p_goal_W - p_r_W).head<2>().norm() < kMinHorizontalReach_m || throw_dir_W.norm() < 1e-9) {
