@@ -43,7 +43,9 @@ ring:
   profile: dented
   pose:
     xyz: [0.6, 0, 0.43]  # platform top 0.40 + minor radius 0.03
-    rpy_deg: [0, 0, 0]
+    # Turned a quarter turn about its axis: the notch (on the ring's +x) lies beside the beam, at
+    # +y, where the fingers can pinch it, not on the beam.
+    rpy_deg: [0, 0, 90]
 
 platform:
   size: [0.3, 0.08, 0.4]

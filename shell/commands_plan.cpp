@@ -114,6 +114,9 @@ void PrintPlan(std::ostream& out, const TossPlan& p, const RobotModel& robot) {
         << "sampled.tries: " << s.optimizations << "\n"
         << "sampled.successes: " << s.successes << "\n";
   }
+  out << "follow_through.fall_fraction_of_g: " << Fixed(p.drop_away_fall_fraction) << "\n"
+      << "follow_through.backoff_mps2: " << Fixed(p.drop_away_backoff_mps2) << "\n"
+      << "follow_through.clearance_m: " << Fixed(p.follow_through_clearance_m) << "\n";
   out << "release_time_s: " << Fixed(p.release_time_s) << "\n"
       << "release_command_time_s: " << Fixed(p.release_command_time_s) << "\n"
       << "release_position_m: " << FixedList(Eigen::Vector3d(t.X_WRing_release.translation())) << "\n"

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/analysis/flight.h"
 #include "core/errors.h"
 #include "core/kinematics/kinematics.h"
 #include "core/text/number_text.h"
@@ -22,11 +23,17 @@ constexpr double kDropAwayAccelerationFraction = 0.9;
 constexpr double kDropAwayRamp_s = 0.02;  // from zero to full acceleration
 constexpr double kStopTimeConstant_s = 0.1;
 constexpr double kSpeedBound_s = 0.05;
+// The clearance check covers the first part of the flight, while the hand is near the ring, with
+// the fingers opening at the physics world's speed (PhysicsSettings::gripper_open_speed_mps).
+constexpr double kClearanceWindow_s = 0.3;
+// From when the opening pads have left the tube (8 mm at 0.42 m/s): before, they touch it by design.
+constexpr double kClearanceStart_s = 0.02;
+constexpr double kFingerOpenSpeed_mps = 0.42;
 constexpr double kMaxStop_s = 5.0;
 
 class KnotBuilder {
  public:
-  KnotBuilder(const RobotModel& robot, std::vector<int> arm) : robot_(robot), arm_(std::move(arm)) {}
+  KnotBuilder(const RobotModel& robot, std::vector<int> arm) : robot_(&robot), arm_(std::move(arm)) {}
 
   Eigen::VectorXd Arm(const Eigen::VectorXd& full) const {
     Eigen::VectorXd out(arm_.size());
@@ -56,7 +63,7 @@ class KnotBuilder {
   double MoveDuration(const Eigen::VectorXd& from_arm, const Eigen::VectorXd& to_arm, double fv, double fa) const {
     double T = kMinMoveDuration_s;
     for (size_t i = 0; i < arm_.size(); ++i) {
-      const JointLimits& lim = robot_.joints()[robot_.movable_joints()[arm_[i]]].limits;
+      const JointLimits& lim = robot_->joints()[robot_->movable_joints()[arm_[i]]].limits;
       const double dq = std::abs(to_arm(i) - from_arm(i));
       if (std::isfinite(lim.velocity)) T = std::max(T, kQuinticPeakVelocity * dq / (fv * lim.velocity));
       if (std::isfinite(lim.acceleration)) T = std::max(T, std::sqrt(kQuinticPeakAcceleration * dq / (fa * lim.acceleration)));
@@ -86,7 +93,7 @@ class KnotBuilder {
   std::vector<TrajectoryKnot>& knots() { return knots_; }
 
  private:
-  const RobotModel& robot_;
+  const RobotModel* robot_;  // a pointer, so that builders can be assigned
   std::vector<int> arm_;
   std::vector<TrajectoryKnot> knots_;
 };
@@ -130,7 +137,8 @@ double PathLength(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
 // along the throw, its orientation held: joint accelerations by damped least squares on the
 // Jacobian, scaled into the limits, integrated every time step and recorded as knots every 5 ms.
 void FollowThrough(const RobotModel& robot, const Scene& scene, const GraspPlan& grasp, const ThrowPlan& throw_plan,
-              const std::vector<int>& arm, const TossPlanOptions& options, KnotBuilder& b) {
+                   const std::vector<int>& arm, const TossPlanOptions& options, double fall_fraction,
+                   double backoff_mps2, KnotBuilder& b) {
   const int n = static_cast<int>(arm.size());
   const double h = options.time_step_s;
   const int link = grasp.ring_in_hand.link;
@@ -141,7 +149,7 @@ void FollowThrough(const RobotModel& robot, const Scene& scene, const GraspPlan&
   back_W -= back_W.dot(scene.gravity_W.normalized()) * scene.gravity_W.normalized();
   back_W = back_W.norm() > 1e-9 ? back_W.normalized() : Eigen::Vector3d::Zero();
   Eigen::Matrix<double, 6, 1> a_des;
-  a_des << scene.gravity_W + options.drop_away_backoff_mps2 * back_W, Eigen::Vector3d::Zero();
+  a_des << fall_fraction * scene.gravity_W + backoff_mps2 * back_W, Eigen::Vector3d::Zero();
   auto arm_jacobian = [&](const Eigen::VectorXd& q_full) {
     const Eigen::Matrix<double, 6, Eigen::Dynamic> J = ComputeGeometricJacobian(robot, q_full, link, p_LH, scene.robot.X_WBase);
     Eigen::Matrix<double, 6, Eigen::Dynamic> Ja(6, n);
@@ -207,6 +215,81 @@ void FollowThrough(const RobotModel& robot, const Scene& scene, const GraspPlan&
     }
   }
   throw PlanError("the arm does not come to rest within " + ShortestText(kMaxStop_s) + " s after the drop-away");
+}
+
+
+// Signed distance from p to the torus (ring frame: centre at the origin, axis z), m.
+double TorusDistance(const Eigen::Vector3d& p_R, double R, double r) {
+  const double rho = std::hypot(p_R.x(), p_R.y());
+  return std::hypot(rho - R, p_R.z()) - r;
+}
+
+// The smallest distance between the flying ring (the release state's discrete flight, spinning
+// as released) and the hand and fingers (their boxes, sampled at corners, edge and face centres),
+// from kClearanceStart_s to kClearanceWindow_s after the release, with the fingers opening at the world's open speed
+// from the tube. The follow-through's knots are `knots` (absolute times; the release at t_release).
+double FollowThroughClearance(const RobotModel& robot, const Scene& scene, const GraspPlan& grasp,
+                              const ThrowPlan& throw_plan, const std::vector<std::string>& joint_names,
+                              const std::vector<int>& arm, const std::vector<TrajectoryKnot>& knots,
+                              double t_release_s, const TossPlanOptions& options) {
+  std::vector<TrajectoryKnot> tail;
+  for (const TrajectoryKnot& k : knots) {
+    if (k.t_s >= t_release_s - 1e-12) {
+      tail.push_back(k);
+      tail.back().gripper_width_m = std::numeric_limits<double>::quiet_NaN();
+      tail.back().phase.clear();
+    }
+  }
+  if (tail.size() < 2) return std::numeric_limits<double>::infinity();
+  const JointTrajectory traj(robot, joint_names, tail);
+  // The hand link and the finger links with their box shapes.
+  std::vector<int> links = {grasp.hand_link};
+  std::vector<int> finger_q;
+  for (int k = 0; k < robot.num_positions(); ++k) {
+    const Joint& joint = robot.joints()[robot.movable_joints()[k]];
+    if (joint.type == JointType::kPrismatic && joint.parent_link == grasp.hand_link) {
+      links.push_back(joint.child_link);
+      finger_q.push_back(k);
+    }
+  }
+  std::vector<std::pair<int, Eigen::Vector3d>> points_L;  // (link, point in the link frame)
+  for (int link : links) {
+    for (const CollisionShape& shape : robot.links()[link].collisions) {
+      if (shape.type != ShapeType::kBox) continue;
+      for (int i = -1; i <= 1; ++i) {
+        for (int j = -1; j <= 1; ++j) {
+          for (int k = -1; k <= 1; ++k) {
+            const Eigen::Vector3d u(i, j, k);
+            points_L.push_back({link, shape.X_LS * Eigen::Vector3d(0.5 * u.cwiseProduct(shape.box_size_m))});
+          }
+        }
+      }
+    }
+  }
+  const double R = scene.ring.major_radius_m, r = scene.ring.minor_radius_m;
+  const JointLimits& finger_limits = robot.joints()[robot.movable_joints()[finger_q.front()]].limits;
+  // Finger q with the pads on the tube: the gap is 2 q + (closed gap).
+  const double q_on_tube = 0.5 * (grasp.ring_width_m - grasp.closed_width_m);
+  Eigen::VectorXd q = throw_plan.q_release;
+  double clearance_m = std::numeric_limits<double>::infinity();
+  const Eigen::Vector3d p0 = throw_plan.X_WRing_release.translation();
+  for (double t = kClearanceStart_s; t <= kClearanceWindow_s + 1e-12; t += options.time_step_s) {
+    const JointSample s = traj.Sample(std::min(t_release_s + t, traj.end_time_s()));
+    for (size_t i = 0; i < arm.size(); ++i) q(arm[i]) = s.q(i);
+    const double q_finger = std::min(finger_limits.upper, q_on_tube + kFingerOpenSpeed_mps * t);
+    for (int k : finger_q) q(k) = q_finger;
+    const std::vector<Eigen::Isometry3d> X_WL = ComputeLinkPoses(robot, q, scene.robot.X_WBase);
+    const int step = static_cast<int>(std::round(t / options.time_step_s));
+    Eigen::Isometry3d X_WRing = throw_plan.X_WRing_release;
+    X_WRing.translation() = DiscreteFlightPosition(p0, throw_plan.v_release_W, scene.gravity_W, options.time_step_s, step);
+    const double w = throw_plan.w_release_W.norm();
+    if (w > 0) X_WRing.linear() = Eigen::AngleAxisd(w * t, throw_plan.w_release_W / w).toRotationMatrix() * X_WRing.linear();
+    const Eigen::Isometry3d X_RingW = X_WRing.inverse();
+    for (const auto& [link, p_L] : points_L) {
+      clearance_m = std::min(clearance_m, TorusDistance(X_RingW * (X_WL[link] * p_L), R, r));
+    }
+  }
+  return clearance_m;
 }
 
 }  // namespace
@@ -366,7 +449,27 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
 
   // follow-through: first the hand drops away from the ring, then every joint stops.
   segment("follow-through");
-  FollowThrough(robot, scene, grasp, throw_plan, plan.arm_q_indices, options, b);
+  // The drop-away's back-off that keeps the fingers furthest from the flying ring.
+  {
+    const KnotBuilder before = b;
+    double best_clearance_m = -std::numeric_limits<double>::infinity();
+    std::optional<KnotBuilder> best;
+    for (double fall_fraction : options.drop_away_fall_fractions)
+    for (double backoff_mps2 : options.drop_away_backoffs_mps2) {
+      KnotBuilder trial = before;
+      FollowThrough(robot, scene, grasp, throw_plan, plan.arm_q_indices, options, fall_fraction, backoff_mps2, trial);
+      const double clearance_m = FollowThroughClearance(robot, scene, grasp, throw_plan, plan.joint_names,
+                                                        plan.arm_q_indices, trial.knots(), plan.release_time_s, options);
+      if (!best || clearance_m > best_clearance_m + 1e-9) {
+        best_clearance_m = clearance_m;
+        plan.drop_away_backoff_mps2 = backoff_mps2;
+        plan.drop_away_fall_fraction = fall_fraction;
+        best = std::move(trial);
+      }
+    }
+    b = std::move(*best);
+    plan.follow_through_clearance_m = best_clearance_m;
+  }
   close_segment();
   plan.end_time_s = b.now_s();
   plan.knots = std::move(b.knots());

@@ -47,7 +47,11 @@ struct TossPlanOptions {
   // After the release the hand falls with the ring and backs off along the throw for this long
   // (toss_plan.cpp: FollowThrough), then stops; 0: it just stops.
   double drop_away_s = 0.15;
-  double drop_away_backoff_mps2 = 6.0;
+  // Back-off accelerations tried (m/s²); the plan keeps the one whose hand stays furthest from the
+  // predicted flight of the ring (TossPlan::follow_through_clearance_m).
+  std::vector<double> drop_away_backoffs_mps2 = {0.0, 3.0, 6.0, 9.0, 12.0};
+  // ... and downward accelerations, as fractions of g (1: the hand falls with the ring).
+  std::vector<double> drop_away_fall_fractions = {1.0, 1.3, 1.6, 2.0, 2.5};
 };
 
 struct PlanSegment {
@@ -71,6 +75,11 @@ struct TossPlan {
   Eigen::Vector3d p_goal_W = Eigen::Vector3d::Zero();
   LandingPrediction predicted;             // the planned release state's discrete flight
   std::optional<LimitViolation> limit_violation;  // only with ignore_limits
+  // The drop-away chosen, and the smallest distance between the hand or fingers and the ring's
+  // predicted flight during the first 0.3 s after the release (negative: they would touch).
+  double drop_away_backoff_mps2 = 0.0;
+  double drop_away_fall_fraction = 0.0;
+  double follow_through_clearance_m = 0.0;
   JointTrajectory Trajectory(const RobotModel& robot) const { return JointTrajectory(robot, joint_names, knots); }
 };
 

@@ -170,7 +170,9 @@ TEST(SceneLoaderTest, ProfileVariantsDifferOnlyInProfile) {
     const Scene scene = LoadSceneFile(kScenesDir / file).scene;
     EXPECT_EQ(scene.ring.profile, profile);
     EXPECT_EQ(scene.ring.mass_kg, round.ring.mass_kg);
-    EXPECT_TRUE(scene.ring.X_WRing.isApprox(round.ring.X_WRing));
+    // Same place; the dented ring is turned a quarter turn about its axis, its notch beside the beam.
+    const double yaw_rad = profile == RingProfile::kDented ? std::numbers::pi / 2 : 0.0;
+    EXPECT_TRUE(scene.ring.X_WRing.isApprox(round.ring.X_WRing * Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ())));
     EXPECT_TRUE(scene.peg.X_WCylinder.isApprox(round.peg.X_WCylinder));
     EXPECT_EQ(scene.platform.size_m, round.platform.size_m);
     EXPECT_EQ(scene.robot.initial_positions, round.robot.initial_positions);

@@ -110,6 +110,10 @@ TEST_F(TossPlanTest, EveryJointStaysWithinItsLimits) {
   EXPECT_FALSE(plan_->Trajectory(loaded_->robot).CheckLimits(loaded_->robot, 1e-4).has_value());
 }
 
+TEST_F(TossPlanTest, FollowThroughKeepsTheHandOffTheFlyingRing) {
+  EXPECT_GT(plan_->follow_through_clearance_m, 0.0);
+}
+
 TEST_F(TossPlanTest, PredictedDiscreteFlightReachesThePegTop) {
   ASSERT_TRUE(plan_->predicted.crossing.has_value());
   EXPECT_LT(plan_->predicted.landing_error_m, 1e-4);
@@ -124,6 +128,7 @@ TEST_F(TossPlanTest, IdealGraspLandsWithinOneCentimetre) {
   EXPECT_NEAR(r.release_time_s, plan_->release_time_s, 1e-9);
   EXPECT_LT(r.landing_error_m, 0.01);
   EXPECT_TRUE(r.over_peg.over_peg) << r.over_peg.reason;
+  EXPECT_FALSE(r.robot_touched_after_release) << r.robot_touch_link << " at " << r.robot_touch_time_s;
 }
 
 TEST_F(TossPlanTest, RealGraspLandsOverThePeg) {
