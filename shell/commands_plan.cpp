@@ -25,7 +25,7 @@ std::vector<OptionSpec> PlanOptionSpecs() {
   return {{.name = "--strategy", .kind = ArgKind::kChoice, .value_name = "circular|sampled", .choices = {"circular", "sampled"}},
           {.name = "--joint", .kind = ArgKind::kJoint, .value_name = "NAME"},
           {.name = "--travel", .kind = ArgKind::kNumber, .value_name = "DEG"},
-          {.name = "--grasp", .kind = ArgKind::kChoice, .value_name = "push|sling", .choices = {"push", "sling"}},
+          {.name = "--grasp", .kind = ArgKind::kChoice, .value_name = "auto|push|sling", .choices = {"auto", "push", "sling"}},
           {.name = "--ignore-limits", .takes_value = false}};
 }
 
@@ -34,8 +34,9 @@ const char* const kPlanOptionsHelp =
     "sampled: the study's Algorithm 1, release positions sampled near the robot and a spline\n"
     "trajectory optimised with NLopt), --joint NAME (the circular throw's joint, default\n"
     "iiwa_joint_1), --travel DEG (its angular travel; default as much of its range as is left,\n"
-    "up to half a turn), --grasp push|sling (the gripper behind the ring along the throw, or\n"
-    "ahead of it; default push), --ignore-limits (keep a plan that breaks a joint limit).";
+    "up to half a turn), --grasp auto|push|sling (the gripper behind the ring along the throw, or\n"
+    "ahead of it; auto, the default, plans both and keeps the one whose hand stays further from\n"
+    "the ring's predicted flight), --ignore-limits (keep a plan that breaks a joint limit).";
 
 TossPlanOptions OptionsFromArgs(const Session& session, const Args& args) {
   TossPlanOptions o;
@@ -51,7 +52,7 @@ TossPlanOptions OptionsFromArgs(const Session& session, const Args& args) {
     }
     o.circular.travel_rad = travel_deg * kRadPerDeg;
   }
-  if (args.has("--grasp")) o.grasp_style = ParseGraspStyle(args.word("--grasp"));
+  if (args.has("--grasp") && args.word("--grasp") != "auto") o.grasp_style = ParseGraspStyle(args.word("--grasp"));
   o.ignore_limits = args.flag("--ignore-limits");
   return o;
 }
@@ -260,9 +261,7 @@ void PlanThrowCommand(CommandContext& c) {
                              SameScene(c.session.planned_from->scene, state.scene()) &&
                              c.session.planned_from->q.isApprox(state.q(), 0.0);
   const GraspPlan grasp = grasp_current ? *c.session.grasp : PlanGrasp(state.scene(), state.robot(), state.q());
-  const ThrowContext context = MakeThrowContext(state.scene(), state.robot(), grasp, options.grasp_style, options.time_step_s);
-  const ThrowPlan throw_plan = PlanThrow(context, options);
-  TossPlan plan = AssembleTossPlan(state.scene(), state.robot(), state.q(), grasp, throw_plan, options);
+  TossPlan plan = PlanThrowAndAssemble(state.scene(), state.robot(), state.q(), grasp, options);
   PrintPlan(c.session.out, plan, state.robot());
   c.session.grasp = grasp;
   StorePlan(c.session, std::move(plan));

@@ -485,12 +485,32 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
   return plan;
 }
 
+TossPlan PlanThrowAndAssemble(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
+                              const GraspPlan& grasp, const TossPlanOptions& options) {
+  std::vector<GraspStyle> styles;
+  if (options.grasp_style) {
+    styles = {*options.grasp_style};
+  } else {
+    styles = {GraspStyle::kPush, GraspStyle::kSling};
+  }
+  std::optional<TossPlan> best;
+  std::optional<PlanError> first_error;
+  for (GraspStyle style : styles) {
+    try {
+      const ThrowContext context = MakeThrowContext(scene, robot, grasp, style, options.time_step_s);
+      TossPlan plan = AssembleTossPlan(scene, robot, q_start, grasp, PlanThrow(context, options), options);
+      if (!best || plan.follow_through_clearance_m > best->follow_through_clearance_m) best = std::move(plan);
+    } catch (const PlanError& e) {
+      if (!first_error) first_error = e;
+    }
+  }
+  if (!best) throw *first_error;
+  return *best;
+}
+
 TossPlan PlanToss(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
                   const TossPlanOptions& options) {
-  const GraspPlan grasp = PlanGrasp(scene, robot, q_start, options.grasp);
-  const ThrowContext context = MakeThrowContext(scene, robot, grasp, options.grasp_style, options.time_step_s);
-  const ThrowPlan throw_plan = PlanThrow(context, options);
-  return AssembleTossPlan(scene, robot, q_start, grasp, throw_plan, options);
+  return PlanThrowAndAssemble(scene, robot, q_start, PlanGrasp(scene, robot, q_start, options.grasp), options);
 }
 
 }  // namespace ringtoss

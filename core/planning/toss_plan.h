@@ -26,7 +26,9 @@ namespace ringtoss {
 
 struct TossPlanOptions {
   ThrowStrategy strategy = ThrowStrategy::kCircular;
-  GraspStyle grasp_style = GraspStyle::kPush;
+  // Push or sling; nullopt: both are planned and the one whose hand stays further from the flying
+  // ring is kept (the study's Fig. 5 choice, made so that the gripper does not block the flight).
+  std::optional<GraspStyle> grasp_style;
   GraspOptions grasp;
   CircularThrowOptions circular;
   SampledThrowOptions sampled;
@@ -97,7 +99,13 @@ ThrowPlan PlanThrow(const ThrowContext& context, const TossPlanOptions& options)
 TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
                           const GraspPlan& grasp, const ThrowPlan& throw_plan, const TossPlanOptions& options);
 
-// PlanGrasp, PlanThrow and AssembleTossPlan in one.
+// PlanThrow and AssembleTossPlan for the grasp, for options.grasp_style or (nullopt) for both
+// styles, keeping the larger follow-through clearance. Throws the first style's error when none
+// works.
+TossPlan PlanThrowAndAssemble(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
+                              const GraspPlan& grasp, const TossPlanOptions& options);
+
+// PlanGrasp, then PlanThrowAndAssemble.
 TossPlan PlanToss(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
                   const TossPlanOptions& options);
 
