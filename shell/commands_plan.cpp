@@ -54,6 +54,7 @@ TossPlanOptions OptionsFromArgs(const Session& session, const Args& args) {
   }
   if (args.has("--grasp") && args.word("--grasp") != "auto") o.grasp_style = ParseGraspStyle(args.word("--grasp"));
   o.ignore_limits = args.flag("--ignore-limits");
+  o.circular.ignore_limits = o.ignore_limits;
   return o;
 }
 

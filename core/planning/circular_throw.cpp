@@ -167,7 +167,7 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
       stage = 1;
       const double speed_mps = tangent_length_m / flight_time_s;
       const double rate_rad_s = direction * axis_sign * speed_mps / radius_m;  // joint velocity
-      if (std::abs(rate_rad_s) > joint.limits.velocity) {
+      if (!options.ignore_limits && std::abs(rate_rad_s) > joint.limits.velocity) {
         why_not = "radius " + ShortestText(radius_m) + " m needs " + joint.name + " at " +
                   FixedText(std::abs(rate_rad_s), 4) + " rad/s, over its limit " +
                   FixedText(joint.limits.velocity, 4) + " rad/s";
@@ -204,13 +204,13 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
       const double upper = joint.limits.upper - options.limit_margin_rad;
       const double room_back_rad = sign > 0 ? q_r(qj) - lower : upper - q_r(qj);
       const double room_ahead_rad = sign > 0 ? upper - q_r(qj) : q_r(qj) - lower;
-      if (room_ahead_rad < stop_rad) {
+      if (!options.ignore_limits && room_ahead_rad < stop_rad) {
         why_not = joint.name + " at release (" + Deg(q_r(qj)) + ") leaves " + Deg(room_ahead_rad) +
                   " to stop, the follow-through needs " + Deg(stop_rad);
         continue;
       }
       double travel_rad = options.travel_rad.value_or(std::min(room_back_rad, kDefaultMaxTravel_rad));
-      if (travel_rad > room_back_rad + 1e-12) {
+      if (!options.ignore_limits && travel_rad > room_back_rad + 1e-12) {
         why_not = "a travel of " + Deg(travel_rad) + " from the release at " + Deg(q_r(qj)) + " would pass " +
                   joint.name + "'s limit (room " + Deg(room_back_rad) + ")";
         continue;
@@ -230,7 +230,7 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
       const double T_cv = travel_rad / omega;
       const double T_ca = 2.0 * T_cv;
       const double accel = rate_rad_s / T_ca;  // signed, = ω / (2 T_cv)
-      if (std::abs(accel) > a_limit) {
+      if (!options.ignore_limits && std::abs(accel) > a_limit) {
         why_not = "a travel of " + Deg(travel_rad) + " needs " + FixedText(std::abs(accel), 4) + " rad/s², over " +
                   joint.name + "'s limit " + FixedText(a_limit, 4) + " rad/s²";
         continue;

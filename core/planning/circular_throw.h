@@ -35,6 +35,9 @@ struct CircularThrowOptions {
   double limit_margin_rad = 0.05;
   // The follow-through stops the joint at this fraction of its acceleration limit.
   double follow_through_acceleration_fraction = 0.8;
+  // Keep a throw that breaks the joint's velocity, acceleration or position limits (the plan then
+  // reports the violation instead of refusing).
+  bool ignore_limits = false;
   double ik_timeout_ms = 1000.0;  // per IK solve, a backstop: each solve makes at most 40 attempts
   std::uint64_t rng_seed = 0;
 };
