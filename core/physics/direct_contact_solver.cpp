@@ -4,16 +4,20 @@
 
 
 namespace ringtoss {
+namespace {
+constexpr btScalar kSpinningRegularization = 1e-6;
+}  // namespace
 
 DirectContactSolver::DirectContactSolver(int max_direct_rows)
     : btMultiBodyMLCPConstraintSolver(&dantzig_), max_direct_rows_(max_direct_rows) {}
 
 bool DirectContactSolver::DirectApplies() const {
-  const int rows = m_allConstraintPtrArray.size() + m_multiBodyAllConstraintPtrArray.size();
-  // The direct solve has no rolling or torsional friction rows (neither has Bullet's MLCP).
+  const int rows = m_allConstraintPtrArray.size() + m_multiBodyAllConstraintPtrArray.size() +
+                   m_multiBodySpinningFrictionContactConstraints.size();
+  // Spinning friction rows are added below; rolling friction rows are not handled (the robot's
+  // contacts have none; Bullet's MLCP handles neither).
   return m_multiBodyNormalContactConstraints.size() > 0 && rows <= max_direct_rows_ &&
          m_multiBodyTorsionalFrictionContactConstraints.size() == 0 &&
-         m_multiBodySpinningFrictionContactConstraints.size() == 0 &&
          m_tmpSolverContactRollingFrictionConstraintPool.size() == 0;
 }
 
@@ -68,9 +72,19 @@ btScalar DirectContactSolver::Coupling(const Side& a, const Side& b) const {
 void DirectContactSolver::createMLCPFast(const btContactSolverInfo& info) {
   direct_ = DirectApplies();
   if (!direct_) return;
+  // Bullet's MLCP set-up leaves out the spinning (torsional) friction rows: append them, bounded
+  // by their coefficient times their normal row's impulse (|x| <= mu_spin * x_normal, as Gauss-Seidel
+  // bounds them). Bullet's result pass then applies them with the others.
+  const int first_contact = m_multiBodyNonContactConstraints.size();
+  for (int k = 0; k < m_multiBodySpinningFrictionContactConstraints.size(); ++k) {
+    btMultiBodySolverConstraint& spinning = m_multiBodySpinningFrictionContactConstraints[k];
+    m_multiBodyAllConstraintPtrArray.push_back(&spinning);
+    m_multiBodyLimitDependencies.push_back(first_contact + spinning.m_frictionIndex);
+  }
   const int rigid = m_allConstraintPtrArray.size();
   const int multi = m_multiBodyAllConstraintPtrArray.size();
   const int n = rigid + multi;
+  const int spinning_rows = m_multiBodySpinningFrictionContactConstraints.size();
   sides_.resize(0);
   b_.resize(n);
   b_split_.resize(n);
@@ -110,6 +124,11 @@ void DirectContactSolver::createMLCPFast(const btContactSolverInfo& info) {
         for (int t = 0; t < 2; ++t) sum += Coupling(sides_[2 * i + s], sides_[2 * j + t]);
       }
       if (i == j) sum += info.m_globalCfm / info.m_timeStep;
+      // All spinning rows of a pinch are the same row up to sign (the ring's and the hand's turn
+      // about the squeeze axis: both fingers turn with the hand), a singular block for the
+      // pivoting; a relative 1e-6 on their diagonal shares the torque between them and leaves a
+      // twist rate of ~1e-6 of the unresisted one.
+      if (i == j && i >= n - spinning_rows) sum *= 1 + kSpinningRegularization;
       a_.setElem(i, j, sum);
       a_.setElem(j, i, sum);
     }

@@ -13,9 +13,10 @@
 // matrix over all rows with the coupling through every shared body.
 //
 // Falls back to Gauss-Seidel (with the world's iterations and residual threshold) when the island
-// has no robot contact, more than max_direct_rows rows, rolling or torsional friction rows, or the
-// pivoting fails. Friction is the two-direction box of the direct solve (|f_i| <= mu·f_n per
-// direction), where Gauss-Seidel uses its implicit cone.
+// has no robot contact, more than max_direct_rows rows, rolling friction rows, or the pivoting
+// fails. Friction is the two-direction box of the direct solve (|f_i| <= mu·f_n per direction),
+// where Gauss-Seidel uses its implicit cone; spinning (torsional) friction rows, which Bullet's MLCP
+// leaves out, are solved with the rest (|tau| <= mu_spin·f_n).
 
 #include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
 #include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
