@@ -27,12 +27,26 @@ constexpr double kMaxDistance_m = 1000.0;
 constexpr double kMaxJointSpeed = 50.0;  // rad/s or m/s; Bullet clamps at 100
 // A contact counts as touching within this distance (m).
 constexpr double kTouchDistance_m = 1e-4;
-// Ground: a large static box (cheaper than btStaticPlaneShape, whose infinite AABB meets everything).
+// Ground: a plane bounded, for the broadphase, by a large slab (see GroundPlaneShape).
 constexpr double kGroundHalfSize_m = 20.0;
 constexpr double kGroundHalfThickness_m = 0.5;
 // Joint motors: position gain (fraction of the error corrected per step) and velocity gain.
 constexpr double kMotorPositionGain = 0.2;
 constexpr double kMotorVelocityGain = 1.0;
+
+// The ground: a plane z = 0 (in its body frame) whose bounding box is the slab |x|, |y| <= half
+// size, -2 half thicknesses <= z <= 0. A plane's narrowphase against a ring capsule is one support
+// point (a box costs a GJK run per capsule: most of a resting ring's collision time), and the
+// finite bounding box lets the broadphase skip the ground while the ring is in the air (a plain
+// btStaticPlaneShape's infinite one overlaps every capsule every step).
+class GroundPlaneShape : public btStaticPlaneShape {
+ public:
+  GroundPlaneShape() : btStaticPlaneShape(btVector3(0, 0, 1), 0) {}
+  void getAabb(const btTransform& X_WG, btVector3& aabb_min, btVector3& aabb_max) const override {
+    btTransformAabb(btVector3(-kGroundHalfSize_m, -kGroundHalfSize_m, -2 * kGroundHalfThickness_m),
+                    btVector3(kGroundHalfSize_m, kGroundHalfSize_m, 0), getMargin(), X_WG, aabb_min, aabb_max);
+  }
+};
 
 std::string Fmt(double value) {
   std::ostringstream out;
@@ -52,6 +66,7 @@ struct GripperJoints {
   double closed_gap_m = 0.0;  // pad gap at q = 0
   double max_travel_m = 0.0;  // per finger
   double effort_limit_N = 0.0;
+  double pad_width_m = 0.0;   // the first pad's face across the finger (see PadSpinningFriction_m)
 };
 
 std::optional<GripperJoints> FindGripper(const RobotModel& robot) {
@@ -91,9 +106,33 @@ std::optional<GripperJoints> FindGripper(const RobotModel& robot) {
     return std::nullopt;
   }
   g.closed_gap_m = face_a + face_b;
+  // The pad face's width across the finger: perpendicular to the squeeze and to the finger's
+  // length (the direction from the hand's origin to the pad).
+  for (const CollisionShape& shape : robot.links()[a.child_link].collisions) {
+    if (shape.type != ShapeType::kBox) continue;
+    const Eigen::Isometry3d X_PS = a.X_PJ * shape.X_LS;
+    Eigen::Vector3d along_P = X_PS.translation() - X_PS.translation().dot(axis_P) * axis_P;
+    if (along_P.norm() < 1e-9) continue;
+    const Eigen::Vector3d across_P = axis_P.cross(along_P).normalized();
+    double width_m = 0.0;
+    for (int i = 0; i < 3; ++i) width_m += std::abs(X_PS.rotation().col(i).dot(across_P)) * shape.box_size_m(i);
+    g.pad_width_m = std::max(g.pad_width_m, width_m);
+  }
   g.max_travel_m = std::min(a.limits.upper, b.limits.upper);
   g.effort_limit_N = std::min(a.limits.effort, b.limits.effort);
   return g;
+}
+
+// Torsional friction of a finger pad (Bullet's spinning friction, a length) with sliding friction
+// mu_pad. A flat pad pressing the ring's tube touches it along a line across the pad face: the
+// pads press the ring's flat faces, whose crest circle (radius R = 0.1 m) lies in the pad's plane
+// and departs from a 20 mm face by its sagitta, 0.5 mm, which any compliance takes up. Bullet's
+// manifold gives one point per pad instead, about which the held ring can pivot freely. Friction
+// along a line of length L under a uniform load N resists twisting about the normal up to
+// mu·N·L/4 (the integral of |s|·N/L over the line); Bullet bounds it by (s_pad·mu_ring +
+// s_ring·mu_pad)·N, so s_pad = mu_pad·L/4: 5 mm for the WSG 50's 20 mm pads.
+double PadSpinningFriction_m(const GripperJoints& gripper, double pad_friction) {
+  return pad_friction * gripper.pad_width_m / 4;
 }
 
 }  // namespace
@@ -148,7 +187,7 @@ struct PhysicsWorld::Impl {
   std::unique_ptr<btRigidBody> peg;
   std::unique_ptr<btBoxShape> platform_shape;
   std::unique_ptr<btRigidBody> platform;
-  std::unique_ptr<btBoxShape> ground_shape;
+  std::unique_ptr<GroundPlaneShape> ground_shape;
   std::unique_ptr<btRigidBody> ground;
 
   // Arm reference: a held position, or a trajectory started at trajectory_start_s.
@@ -181,6 +220,15 @@ struct PhysicsWorld::Impl {
   std::string LinkName(const btCollisionObject* object) const {
     const auto body = robot->BodyOfCollider(object);
     return body ? model.links()[robot->PrimaryLinkOfBody(*body)].name : std::string();
+  }
+
+  // The fingers' colliders (multibody link = q index) get the pads' torsional friction.
+  void SetPadSpinningFriction(double pad_friction) {
+    if (!gripper) return;
+    for (const int finger : {gripper->left, gripper->right}) {
+      btMultiBodyLinkCollider* collider = robot->multibody().getLink(finger).m_collider;
+      if (collider) collider->setSpinningFriction(PadSpinningFriction_m(*gripper, pad_friction));
+    }
   }
 
   std::unique_ptr<btRigidBody> MakeStatic(btCollisionShape& shape, const Eigen::Isometry3d& X_W, double friction) {
@@ -221,7 +269,8 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const RobotModel& robot, const Ei
   SetSolverIterations(settings.solver_iterations);
   SetResidualThreshold(settings.residual_threshold);
 
-  s.robot = std::make_unique<RobotMultibody>(robot, scene.robot.X_WBase, *s.world, /*friction=*/1.0,
+  constexpr double kRobotFriction = 1.0;
+  s.robot = std::make_unique<RobotMultibody>(robot, scene.robot.X_WBase, *s.world, kRobotFriction,
                                              btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
   s.robot->SetState(q, Eigen::VectorXd::Zero(q.size()));
   s.hold_q = q;
@@ -241,6 +290,7 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const RobotModel& robot, const Ei
     s.world->addMultiBodyConstraint(s.finger_gear.get());
     gripper_command_width_m_ = gripper_width_m();
     finger_reference_q_ = 0.5 * (q(s.gripper->left) + q(s.gripper->right));
+    if (settings.direct_contact_solver) s.SetPadSpinningFriction(kRobotFriction);
   }
   if (settings.control == ControlMode::kJointMotors) {
     for (int k = 0; k < robot.num_positions(); ++k) {
@@ -287,9 +337,9 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const RobotModel& robot, const Ei
   s.platform_shape = std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(scene.platform.size_m / 2)));
   s.platform = s.MakeStatic(*s.platform_shape, scene.platform.X_WBox, scene.platform.friction);
   if (scene.ground.enabled) {
-    s.ground_shape = std::make_unique<btBoxShape>(btVector3(kGroundHalfSize_m, kGroundHalfSize_m, kGroundHalfThickness_m));
+    s.ground_shape = std::make_unique<GroundPlaneShape>();
     Eigen::Isometry3d X_WGround = Eigen::Isometry3d::Identity();
-    X_WGround.translation() = Eigen::Vector3d(0, 0, scene.ground.height_m - kGroundHalfThickness_m);
+    X_WGround.translation() = Eigen::Vector3d(0, 0, scene.ground.height_m);
     s.ground = s.MakeStatic(*s.ground_shape, X_WGround, scene.ground.friction);
   }
 }
@@ -506,6 +556,8 @@ void PhysicsWorld::SetFriction(SceneBody body, double friction, std::optional<do
   Impl& s = *impl_;
   if (body == SceneBody::kRobot) {
     s.robot->SetFriction(friction, spinning_m.value_or(0.0), rolling_m.value_or(0.0));
+    // Unless told otherwise, the pads keep the torsional friction of their contact line.
+    if (!spinning_m && settings_.direct_contact_solver) s.SetPadSpinningFriction(friction);
     return;
   }
   btCollisionObject* object = nullptr;

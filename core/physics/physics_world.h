@@ -46,9 +46,11 @@ struct PhysicsSettings {
   double residual_threshold = 1e-7;
   int ring_segments = 16;
   // Opt-in: solve islands where the robot touches something with a direct (pivoting) solver
-  // (DirectContactSolver): exact for the squeezed ring (no pad sinking, ~3x faster holding) but,
-  // with one contact point per pad and no torsional friction, the held ring swings about the pinch
-  // (4.3 deg in the bench's follow, against 0.6 deg with Gauss-Seidel's under-converged damping).
+  // (DirectContactSolver), and give the finger pads the torsional friction of their contact line
+  // (physics_world.cpp, PadSpinningFriction_m), without which the held ring pivots freely about
+  // the pinch (4.3 deg in the bench's follow). Exact for the squeezed ring (no pad sinking, ~3x
+  // faster holding, follow turn 0.06 deg), but off by default: the toss's finger touching the
+  // ring ~0.13 s after release then kicks it harder (ideal-grasp landing error 20 mm, not 8 mm).
   bool direct_contact_solver = false;
   ControlMode control = ControlMode::kComputedTorque;
   // Computed torque: natural frequency and damping ratio of the joint error dynamics.
