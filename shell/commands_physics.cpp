@@ -179,6 +179,11 @@ void SetControl(CommandContext& c) {
   if (c.session.scene) c.session.ResetWorld();
 }
 
+void SetSolverDirect(CommandContext& c) {
+  c.session.physics_settings.direct_contact_solver = c.args.word("MODE") == "on";
+  if (c.session.scene) c.session.ResetWorld();
+}
+
 void SetGripperForce(CommandContext& c) { c.session.RequireWorld().SetGripperForceLimit(c.args.number("N")); }
 
 void GripOpen(CommandContext& c) { c.session.RequireWorld().OpenGripper(); }
@@ -321,6 +326,15 @@ void RegisterPhysicsCommands(CommandTable& table) {
              .summary = "set the solver's early-exit residual threshold (default 1e-7; 0 = never exit early)",
              .help = "Bullet's own default is 0, which runs every iteration every step.",
              .handler = SetSolverThreshold});
+  table.Add({.name = "set solver direct",
+             .args = {{.name = "MODE", .kind = ArgKind::kChoice, .choices = {"on", "off"}}},
+             .summary = "solve robot contacts with a direct solver and pad torsional friction (rebuilds the world)",
+             .help = "on: islands where the robot touches something are solved exactly by a pivoting solver,\n"
+                     "    and the finger pads get the torsional friction of their contact line: the held\n"
+                     "    ring neither sinks into the pads nor pivots; about 3x faster while holding.\n"
+                     "    Experimental: the dented scene's toss blows up with it (joint 5, 15.8 s in).\n"
+                     "off: projected Gauss-Seidel everywhere (the default).",
+             .handler = SetSolverDirect});
   table.Add({.name = "set control",
              .args = {{.name = "MODE", .kind = ArgKind::kChoice, .choices = {"torque", "motors"}}},
              .summary = "choose how the arm tracks its reference (rebuilds the world)",
