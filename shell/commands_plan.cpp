@@ -76,18 +76,21 @@ const TossPlan& RequireCurrentPlan(Session& session) {
 
 std::string Deg(double rad) { return Fixed(rad / kRadPerDeg, 3); }
 
-void PrintGrasp(std::ostream& out, const GraspPlan& g) {
+// "peg-top" or "ring-top": the height the thrown object's landing is measured at.
+std::string GoalName(Game game) { return std::string(TargetObjectName(game)) + "-top"; }
+
+void PrintGrasp(std::ostream& out, const GraspPlan& g, Game game) {
   out << "grasp.azimuth_deg: " << Deg(g.azimuth_rad) << "\n"
       << "grasp.flipped: " << (g.flipped ? "yes" : "no") << "\n"
       << "grasp.pinch_frame: " << PoseText(g.X_WHeld_grasp) << "\n"
       << "grasp.pregrasp_frame: " << PoseText(g.X_WHeld_pregrasp) << "\n"
       << "grasp.lift_frame: " << PoseText(g.X_WHeld_lift) << "\n"
       << "grasp.open_width_m: " << Fixed(g.open_width_m) << "\n"
-      << "grasp.ring_width_m: " << Fixed(g.ring_width_m) << "\n"
+      << "grasp." << ThrownObjectName(game) << "_width_m: " << Fixed(g.held_width_m) << "\n"
       << "grasp.candidates_tried: " << g.candidates_tried << "\n";
 }
 
-void PrintPlan(std::ostream& out, const TossPlan& p, const RobotModel& robot) {
+void PrintPlan(std::ostream& out, const TossPlan& p, const RobotModel& robot, Game game) {
   const ThrowPlan& t = p.throw_plan;
   out << "strategy: " << ThrowStrategyName(t.strategy) << "\n"
       << "grasp_style: " << GraspStyleName(t.grasp_style) << "\n";
@@ -116,15 +119,15 @@ void PrintPlan(std::ostream& out, const TossPlan& p, const RobotModel& robot) {
   }
   out << "release_time_s: " << Fixed(p.release_time_s) << "\n"
       << "release_command_time_s: " << Fixed(p.release_command_time_s) << "\n"
-      << "release_position_m: " << FixedList(Eigen::Vector3d(t.X_WRing_release.translation())) << "\n"
+      << "release_position_m: " << FixedList(Eigen::Vector3d(t.X_WHeld_release.translation())) << "\n"
       << "release_velocity_mps: " << FixedList(t.v_release_W) << "\n"
       << "release_angular_velocity_radps: " << FixedList(t.w_release_W) << "\n"
       << "flight_time_s: " << Fixed(t.flight_time_s) << "\n"
-      << "peg_top_m: " << FixedList(p.p_goal_W) << "\n";
+      << TargetObjectName(game) << "_top_m: " << FixedList(p.p_goal_W) << "\n";
   if (p.predicted.crossing) {
     out << "predicted_landing_m: " << FixedList(p.predicted.crossing->p_W) << "\n";
   } else {
-    out << "predicted_landing_m: none (never descends through the peg-top height)\n";
+    out << "predicted_landing_m: none (never descends through the " << GoalName(game) << " height)\n";
   }
   out << "planned_landing_error_m: " << Fixed(p.predicted.landing_error_m) << "\n"
       << "end_time_s: " << Fixed(p.end_time_s) << "\n"
@@ -133,27 +136,29 @@ void PrintPlan(std::ostream& out, const TossPlan& p, const RobotModel& robot) {
       << "\n";
 }
 
-// Why a toss missed, or "" when it landed over the peg.
+// Why a toss missed, or "" when it landed on target (over the peg, or in the ring).
 std::string MissReason(const TossPlan& p, const ExecutionReport& r) {
-  if (r.over_peg.over_peg) return "";
+  if (r.on_target()) return "";
+  const std::string thrown = ThrownObjectName(r.game);
+  const std::string goal = GoalName(r.game);
   std::ostringstream why;
   if (!r.released) {
-    why << "the ring never left the fingers";
+    why << "the " << thrown << " never left the fingers";
   } else if (r.dropped_early) {
-    why << "the ring slipped out of the grasp at t = " << Fixed(r.release_time_s) << " s, before the release at "
-        << Fixed(p.release_time_s) << " s";
+    why << "the " << thrown << " slipped out of the grasp at t = " << Fixed(r.release_time_s)
+        << " s, before the release at " << Fixed(p.release_time_s) << " s";
   } else if (r.robot_touched_after_release) {
-    why << "the robot (" << r.robot_touch_link << ") touched the ring after the release, at t = "
+    why << "the robot (" << r.robot_touch_link << ") touched the " << thrown << " after the release, at t = "
         << Fixed(r.robot_touch_time_s) << " s";
   } else if (r.max_slip_m > 0.005) {
-    why << "the ring slid " << Fixed(r.max_slip_m) << " m in the grasp before the release";
+    why << "the " << thrown << " slid " << Fixed(r.max_slip_m) << " m in the grasp before the release";
   } else if (std::isnan(r.landing_error_m)) {
-    why << "the ring never came down through the peg-top height";
+    why << "the " << thrown << " never came down through the " << goal << " height";
   } else {
-    why << "the ring crossed the peg-top height " << Fixed(r.landing_error_m)
+    why << "the " << thrown << " crossed the " << goal << " height " << Fixed(r.landing_error_m)
         << " m from its centre (planned " << Fixed(p.predicted.landing_error_m) << " m)";
   }
-  why << "; " << r.over_peg.reason;
+  why << "; " << r.target_reason();
   return why.str();
 }
 
@@ -184,22 +189,25 @@ std::string JsonNumber(double v) { return std::isfinite(v) ? Fixed(v) : "null"; 
 
 std::vector<ReportEntry> ReportEntries(const TossPlan& p, const ExecutionReport& r) {
   const ThrowPlan& t = p.throw_plan;
-  const Eigen::Vector3d p_release = r.release_state.X_WRing.translation();
+  const Eigen::Vector3d p_release = r.release_state.X_WB.translation();
+  const bool peg_game = r.game == Game::kPegIntoRing;
   const std::string miss = MissReason(p, r);
   std::vector<ReportEntry> e;
   auto num = [&](const std::string& k, double v) { e.push_back({k, Fixed(v), JsonNumber(v)}); };
   auto vec = [&](const std::string& k, const Eigen::Vector3d& v) { e.push_back({k, FixedList(v), JsonList(v)}); };
   auto yes = [&](const std::string& k, bool b) { e.push_back({k, b ? "yes" : "no", b ? "true" : "false"}); };
   auto str = [&](const std::string& k, const std::string& s) { e.push_back({k, s, JsonString(s)}); };
+  // The ring game's report is the study's (no game key); the inverted one says which it is.
+  if (peg_game) str("game", GameName(r.game));
   str("strategy", ThrowStrategyName(t.strategy));
   str("grasp_style", GraspStyleName(t.grasp_style));
   yes("ideal_grasp", r.ideal_grasp);
   num("planned_release_time_s", p.release_time_s);
   num("release_time_s", r.release_time_s);
-  vec("planned_release_position_m", Eigen::Vector3d(t.X_WRing_release.translation()));
+  vec("planned_release_position_m", Eigen::Vector3d(t.X_WHeld_release.translation()));
   vec("release_position_m", p_release);
   vec("planned_release_velocity_mps", t.v_release_W);
-  vec("release_velocity_mps", r.release_state.v_WRing);
+  vec("release_velocity_mps", r.release_state.v_WB);
   num("planned_landing_error_m", p.predicted.landing_error_m);
   if (r.crossing) {
     vec("landing_point_m", r.crossing->p_W);
@@ -207,7 +215,7 @@ std::vector<ReportEntry> ReportEntries(const TossPlan& p, const ExecutionReport&
     e.push_back({"landing_point_m", "none", "null"});
   }
   num("landing_error_m", r.landing_error_m);
-  yes("over_peg", r.over_peg.over_peg);
+  yes(peg_game ? "in_ring" : "over_peg", r.on_target());
   num("max_slip_m", r.max_slip_m);
   num("max_slip_rotation_rad", r.max_slip_rotation_rad);
   yes("robot_touched_after_release", r.robot_touched_after_release);
@@ -215,8 +223,8 @@ std::vector<ReportEntry> ReportEntries(const TossPlan& p, const ExecutionReport&
     str("robot_touch", r.robot_touch_link + " at t = " + Fixed(r.robot_touch_time_s) + " s");
   }
   yes("rested", r.rested);
-  str("final_pose", PoseText(r.final_state.X_WRing));
-  str("over_peg_reason", r.over_peg.reason);
+  str("final_pose", PoseText(r.final_state.X_WB));
+  str(peg_game ? "in_ring_reason" : "over_peg_reason", r.target_reason());
   str("miss_reason", miss.empty() ? "none" : miss);
   return e;
 }
@@ -244,7 +252,7 @@ void StorePlan(Session& session, TossPlan plan) {
 void PlanGraspCommand(CommandContext& c) {
   const SceneState& state = c.session.RequireScene();
   GraspPlan grasp = PlanGrasp(state.scene(), state.robot(), state.q());
-  PrintGrasp(c.session.out, grasp);
+  PrintGrasp(c.session.out, grasp, state.scene().game);
   c.session.grasp = std::move(grasp);
   c.session.plan.reset();
   c.session.planned_from = Session::Planned{state.scene(), state.q()};
@@ -260,7 +268,7 @@ void PlanThrowCommand(CommandContext& c) {
   const ThrowContext context = MakeThrowContext(state.scene(), state.robot(), grasp, options.grasp_style, options.time_step_s);
   const ThrowPlan throw_plan = PlanThrow(context, options);
   TossPlan plan = AssembleTossPlan(state.scene(), state.robot(), state.q(), grasp, throw_plan, options);
-  PrintPlan(c.session.out, plan, state.robot());
+  PrintPlan(c.session.out, plan, state.robot(), state.scene().game);
   c.session.grasp = grasp;
   StorePlan(c.session, std::move(plan));
 }
@@ -268,16 +276,17 @@ void PlanThrowCommand(CommandContext& c) {
 void PlanCommand(CommandContext& c) {
   const SceneState& state = c.session.RequireScene();
   TossPlan plan = PlanToss(state.scene(), state.robot(), state.q(), OptionsFromArgs(c.session, c.args));
-  PrintGrasp(c.session.out, plan.grasp);
-  PrintPlan(c.session.out, plan, state.robot());
+  PrintGrasp(c.session.out, plan.grasp, state.scene().game);
+  PrintPlan(c.session.out, plan, state.robot(), state.scene().game);
   c.session.grasp = plan.grasp;
   StorePlan(c.session, std::move(plan));
 }
 
 void ShowPlanCommand(CommandContext& c) {
   const TossPlan& plan = RequireCurrentPlan(c.session);
-  PrintGrasp(c.session.out, plan.grasp);
-  PrintPlan(c.session.out, plan, c.session.scene->robot());
+  const Game game = c.session.scene->scene().game;
+  PrintGrasp(c.session.out, plan.grasp, game);
+  PrintPlan(c.session.out, plan, c.session.scene->robot(), game);
 }
 
 void Execute(Session& session, bool ideal_grasp) {
@@ -336,18 +345,21 @@ void ExportFlightCommand(CommandContext& c) {
   if (!EndsWith(file, ".csv")) throw InputError("FILE must end in .csv, got '" + file + "'");
   const ExecutionReport& r = *c.session.execution;
   std::ostringstream text;
-  text << "# ringtoss ring flight, scene " << c.session.scene->scene().source_path.filename().string()
-       << (r.ideal_grasp ? ", ideal grasp" : ", real grasp") << "\n"
-       << "# units: s; m (ring centre, world); rad (roll pitch yaw about fixed x y z); m/s; rad/s\n"
+  const bool peg_game = r.game == Game::kPegIntoRing;
+  text << "# ringtoss " << ThrownObjectName(r.game) << " flight, scene "
+       << c.session.scene->scene().source_path.filename().string() << (r.ideal_grasp ? ", ideal grasp" : ", real grasp")
+       << "\n"
+       << "# units: s; m (" << (peg_game ? "peg centre of mass" : "ring centre")
+       << ", world); rad (roll pitch yaw about fixed x y z); m/s; rad/s\n"
        << "time_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,vx_mps,vy_mps,vz_mps,wx_radps,wy_radps,wz_radps\n";
   for (const FlightSample& s : r.flight) {
-    const Eigen::Vector3d p = s.state.X_WRing.translation();
-    const Eigen::Vector3d rpy = RpyFromRotation(s.state.X_WRing.linear());
+    const Eigen::Vector3d p = s.state.X_WB.translation();
+    const Eigen::Vector3d rpy = RpyFromRotation(s.state.X_WB.linear());
     text << Fixed(s.t_s) << "," << Fixed(p.x(), 9) << "," << Fixed(p.y(), 9) << "," << Fixed(p.z(), 9) << ","
          << Fixed(rpy.x(), 9) << "," << Fixed(rpy.y(), 9) << "," << Fixed(rpy.z(), 9) << ","
-         << Fixed(s.state.v_WRing.x(), 9) << "," << Fixed(s.state.v_WRing.y(), 9) << "," << Fixed(s.state.v_WRing.z(), 9)
-         << "," << Fixed(s.state.w_WRing.x(), 9) << "," << Fixed(s.state.w_WRing.y(), 9) << ","
-         << Fixed(s.state.w_WRing.z(), 9) << "\n";
+         << Fixed(s.state.v_WB.x(), 9) << "," << Fixed(s.state.v_WB.y(), 9) << "," << Fixed(s.state.v_WB.z(), 9)
+         << "," << Fixed(s.state.w_WB.x(), 9) << "," << Fixed(s.state.w_WB.y(), 9) << ","
+         << Fixed(s.state.w_WB.z(), 9) << "\n";
   }
   const std::filesystem::path path = c.session.ResolvePath(file);
   std::ofstream out(path, std::ios::binary);
@@ -361,7 +373,7 @@ void LaunchPlannedCommand(CommandContext& c) {
   const TossPlan& plan = RequireCurrentPlan(c.session);
   c.session.ResetWorld();
   RingState start;
-  start.X_WRing = plan.throw_plan.X_WRing_release;
+  start.X_WRing = plan.throw_plan.X_WHeld_release;
   start.v_WRing = plan.throw_plan.v_release_W;
   start.w_WRing = plan.throw_plan.w_release_W;
   const Scene& scene = c.session.scene->scene();
@@ -392,7 +404,10 @@ void RegisterPlanCommands(CommandTable& table) {
              .help = "An antipodal grasp across the ring's tube: the pads press on the tube's flat faces, the\n"
                      "ring's centre beyond the pads along the fingers. Tries pinch points on the tube where the\n"
                      "lower pad can pass beside the platform, nearest the robot first, and both finger sides;\n"
-                     "the first that IK reaches (pregrasp, grasp and lift) wins. Frames are the held ring's.",
+                     "the first that IK reaches (pregrasp, grasp and lift) wins. Frames are the held ring's.\n"
+                     "In game peg_into_ring the pads pinch the peg's side at its centre, its axis along the\n"
+                     "gripper's third axis (squeeze and fingers horizontal for a standing peg); directions\n"
+                     "about the peg are tried nearest the robot first. Frames are then the held peg's.",
              .handler = PlanGraspCommand});
   table.Add({.name = "plan throw",
              .options = PlanOptionSpecs(),
@@ -442,7 +457,14 @@ void RegisterPlanCommands(CommandTable& table) {
                          "ring against the hand from the end of the close to the release command), whether the\n"
                          "robot touched the ring after the release, the final pose, and miss_reason. Over the\n"
                          "peg means:\n") +
-                     kOverPegDefinition,
+                     kOverPegDefinition +
+                     "\n\nIn the inverted game (scene key game: peg_into_ring) the robot throws the peg into the\n"
+                     "ring lying on the floor: the report starts with game: peg_into_ring, \"the ring\" above\n"
+                     "is the peg (its centre of mass), the landing is where that centre descended through\n"
+                     "the ring-top height (the ring's centre raised by its tube radius) and its distance to\n"
+                     "the ring-top centre, and in_ring and in_ring_reason replace over_peg and\n"
+                     "over_peg_reason. In the ring means:\n" +
+                     kPegInRingDefinition,
              .handler = ReportCommand});
   table.Add({.name = "launch planned",
              .options = {{.name = "--timeout", .kind = ArgKind::kNumber, .value_name = "S"}},

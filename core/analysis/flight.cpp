@@ -38,6 +38,13 @@ const char* const kOverPegDefinition =
     "and top faces. A ring tilted from the peg axis so far that R*|cos(tilt)| <= r (tilt >= 72.5 deg "
     "for R = 0.10 m, r = 0.03 m) is not over the peg: seen along the axis its hole is closed.";
 
+const char* const kPegInRingDefinition =
+    "The peg is in the ring when its axis passes through the ring's hole: some point of the peg's "
+    "axis between its two end faces lies less than R - r (the hole radius) from the ring's axis and "
+    "within r (the tube radius) of the ring's mean plane, i.e. inside the hole's cylinder, as high as "
+    "the tube. A peg standing or lying inside the hole, or leaning from it on the tube, is in; one "
+    "lying on top of the tube or outside it is not.";
+
 Eigen::Vector3d DiscreteFlightPosition(const Eigen::Vector3d& p0_W, const Eigen::Vector3d& v0_W,
                                        const Eigen::Vector3d& g_W, double h_s, int steps) {
   ValidateFlight(p0_W, v0_W, g_W, h_s);
@@ -210,6 +217,74 @@ Eigen::Vector3d PegTopCentre(const CylinderSpec& peg) {
 
 double LandingError(const Eigen::Vector3d& p_crossing_W, const CylinderSpec& peg) {
   return (p_crossing_W - PegTopCentre(peg)).norm();
+}
+
+PegInRing EvaluatePegInRing(const Eigen::Isometry3d& X_WPeg, const CylinderSpec& peg, const Eigen::Isometry3d& X_WRing,
+                            const RingSpec& ring) {
+  const double R = ring.major_radius_m;
+  const double r = ring.minor_radius_m;
+  if (!std::isfinite(R) || !std::isfinite(r) || r <= 0.0 || r >= R) {
+    throw InputError("in-ring test: ring radii must be finite with 0 < minor < major");
+  }
+  if (!std::isfinite(peg.length_m) || peg.length_m <= 0.0) throw InputError("in-ring test: peg length must be > 0");
+  if (!X_WPeg.matrix().allFinite() || !X_WRing.matrix().allFinite()) throw InputError("in-ring test: poses must be finite");
+  // The peg's axis in the ring's frame: p(s) = c + s a, |s| <= L/2; height z(s), offset from the
+  // ring's axis |(x, y)(s)|.
+  const Eigen::Isometry3d X_RingPeg = X_WRing.inverse() * X_WPeg;
+  const Eigen::Vector3d c = X_RingPeg.translation();
+  const Eigen::Vector3d a = X_RingPeg.linear().col(2).normalized();
+  const double half_length = 0.5 * peg.length_m;
+  const double hole_m = R - r;
+  // The part of the axis inside the slab |z| <= r.
+  double s_lo = -half_length, s_hi = half_length;
+  if (std::abs(a.z()) > 1e-12) {
+    const double s1 = (-r - c.z()) / a.z();
+    const double s2 = (r - c.z()) / a.z();
+    s_lo = std::max(s_lo, std::min(s1, s2));
+    s_hi = std::min(s_hi, std::max(s1, s2));
+  } else if (std::abs(c.z()) > r) {
+    s_hi = s_lo - 1.0;  // parallel to the plane, outside the slab
+  }
+  PegInRing result;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (s_lo > s_hi) {
+    result.hole_offset_m = nan;
+    result.height_m = nan;
+    // The axis point nearest the ring's mean plane, to say where the peg is.
+    const double s = std::abs(a.z()) > 1e-12 ? std::clamp(-c.z() / a.z(), -half_length, half_length) : 0.0;
+    const Eigen::Vector3d p = c + s * a;
+    result.reason = "not in the ring: the peg's axis stays " + Num(std::abs(p.z()) - r, "%.4f") +
+                    " m clear of the tube's slab (its nearest point " + Num(p.z(), "%.4f") +
+                    " m from the ring's mean plane, " + Num(p.head<2>().norm(), "%.4f") +
+                    " m from the ring's axis; tube radius " + Num(r, "%.4f") + " m)";
+    return result;
+  }
+  // Least offset over [s_lo, s_hi]: |(x, y)(s)|² is a quadratic in s, minimal at s* (clamped).
+  const Eigen::Vector2d c_xy = c.head<2>();
+  const Eigen::Vector2d a_xy = a.head<2>();
+  const double s_star = a_xy.squaredNorm() > 1e-24 ? -c_xy.dot(a_xy) / a_xy.squaredNorm() : s_lo;
+  const double s = std::clamp(s_star, s_lo, s_hi);
+  const Eigen::Vector3d p = c + s * a;
+  result.hole_offset_m = p.head<2>().norm();
+  result.height_m = p.z();
+  const std::string where = "the peg's axis comes " + Num(result.hole_offset_m, "%.4f") +
+                            " m from the ring's axis (hole radius " + Num(hole_m, "%.4f") + " m) at " +
+                            Num(result.height_m, "%.4f") + " m from the ring's mean plane (tube radius " +
+                            Num(r, "%.4f") + " m)";
+  result.in_ring = result.hole_offset_m < hole_m;
+  result.reason = (result.in_ring ? "in the ring: " : "not in the ring: ") + where +
+                  (result.in_ring ? "" : ": outside the hole");
+  return result;
+}
+
+Eigen::Vector3d RingTopCentre(const RingSpec& ring, const Eigen::Vector3d& g_W) {
+  Eigen::Vector3d n_W = ring.X_WRing.linear().col(2).normalized();
+  if (n_W.dot(g_W) > 0.0) n_W = -n_W;
+  return ring.X_WRing.translation() + ring.minor_radius_m * n_W;
+}
+
+Eigen::Vector3d ThrowGoal(const Scene& scene) {
+  return scene.game == Game::kPegIntoRing ? RingTopCentre(scene.ring, scene.gravity_W) : PegTopCentre(scene.peg);
 }
 
 }  // namespace ringtoss

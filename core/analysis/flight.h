@@ -86,4 +86,38 @@ double LandingError(const Eigen::Vector3d& p_crossing_W, const CylinderSpec& peg
 // The centre of the peg's top face (the end along its +z axis).
 Eigen::Vector3d PegTopCentre(const CylinderSpec& peg);
 
+// The inverted game (scene key game: peg_into_ring), quoted verbatim by the shell's help:
+//   The peg is in the ring when its axis passes through the ring's hole: some point of the peg's
+//   axis between its two end faces lies less than R - r (the hole radius) from the ring's axis and
+//   within r (the tube radius) of the ring's mean plane, i.e. inside the hole's cylinder, as high
+//   as the tube. A peg standing or lying inside the hole, or leaning from it on the tube, is in;
+//   one lying on top of the tube or outside it is not.
+// Why the axis and the hole's cylinder, not the peg's surface: a peg whose axis is in the hole can
+// leave it only over the tube, it needs no contact tolerance, and a 0.12 m peg can lie flat inside
+// the 0.14 m hole of the default ring (a threading test alone would call that a miss).
+extern const char* const kPegInRingDefinition;
+
+// The peg against the ring by kPegInRingDefinition. hole_offset_m: the least distance from the
+// ring's axis of a point of the peg's axis inside the tube's slab (|height| <= r), NaN when no
+// point of the axis is in the slab; height_m: that point's height above the ring's mean plane
+// (along the ring's axis). reason: one line saying why (or why not).
+struct PegInRing {
+  bool in_ring = false;
+  double hole_offset_m = 0.0;
+  double height_m = 0.0;
+  std::string reason;
+};
+
+PegInRing EvaluatePegInRing(const Eigen::Isometry3d& X_WPeg, const CylinderSpec& peg, const Eigen::Isometry3d& X_WRing,
+                            const RingSpec& ring);
+
+// The centre of the ring's top: its centre raised by the tube radius along its axis, on the side
+// against gravity (its +z side when g = 0). The goal of the inverted game.
+Eigen::Vector3d RingTopCentre(const RingSpec& ring, const Eigen::Vector3d& g_W);
+
+// Where the thrown object's reference point should pass, by the scene's game: the peg-top centre
+// (ring_over_peg: the ring's centre) or the ring-top centre (peg_into_ring: the peg's centre of
+// mass). Landing errors are distances to it, at its height.
+Eigen::Vector3d ThrowGoal(const Scene& scene);
+
 }  // namespace ringtoss

@@ -26,7 +26,8 @@ struct LaunchReport {
 };
 
 // The ring keeps the orientation of `start.X_WRing`. Crossing times are relative to the launch.
-// Throws InputError for a non-finite start or a bad timeout, SimulationError from the world.
+// Throws InputError for a non-finite start, a bad timeout or a scene of game peg_into_ring (its
+// ring is static), SimulationError from the world.
 LaunchReport LaunchRing(PhysicsWorld& world, const Scene& scene, const RingState& start, double timeout_s);
 
 }  // namespace ringtoss

@@ -33,6 +33,7 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
     throw InputError("landing timeout must be > 0 and <= 3600 s");
   }
   ExecutionReport report;
+  report.game = scene.game;
   report.ideal_grasp = options.ideal_grasp;
   const double h = world.settings().time_step_s;
   const double t0 = world.time_s();
@@ -58,20 +59,20 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
   const int hand = plan.grasp.hand_link;
   const double grasped_at_s = SegmentEnd(plan, "close");
   step_until(grasped_at_s, [] {});
-  if (options.ideal_grasp) world.WeldRingToLink(hand);
+  if (options.ideal_grasp) world.WeldThrownToLink(hand);
 
   // Held: measure the ring against the hand until it is told to go.
-  const Eigen::Isometry3d X_LRing0 = world.RingPoseInLink(hand);
+  const Eigen::Isometry3d X_LB0 = world.ThrownPoseInLink(hand);
   const double hold_until_s = options.ideal_grasp ? plan.release_time_s : plan.release_command_time_s;
   const long long lost_steps_limit = static_cast<long long>(std::ceil(kLostGrasp_s / h - 1e-9));
   long long untouched_steps = 0;
   step_until(hold_until_s, [&] {
-    const Eigen::Isometry3d X_LRing = world.RingPoseInLink(hand);
-    report.max_slip_m = std::max(report.max_slip_m, (X_LRing.translation() - X_LRing0.translation()).norm());
+    const Eigen::Isometry3d X_LB = world.ThrownPoseInLink(hand);
+    report.max_slip_m = std::max(report.max_slip_m, (X_LB.translation() - X_LB0.translation()).norm());
     report.max_slip_rotation_rad =
-        std::max(report.max_slip_rotation_rad, RotationAngle(X_LRing0.linear().transpose() * X_LRing.linear()));
+        std::max(report.max_slip_rotation_rad, RotationAngle(X_LB0.linear().transpose() * X_LB.linear()));
     if (!options.ideal_grasp) {
-      untouched_steps = world.RingTouches(SceneBody::kRobot) ? 0 : untouched_steps + 1;
+      untouched_steps = world.ThrownTouches(SceneBody::kRobot) ? 0 : untouched_steps + 1;
       if (untouched_steps >= lost_steps_limit && !report.dropped_early) {
         report.dropped_early = true;
         report.release_time_s = plan_time() - kLostGrasp_s;
@@ -81,21 +82,21 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
 
   // Release: the weld lets go now; real fingers let go when the last contact ends.
   if (options.ideal_grasp) {
-    world.ReleaseRingWeld();
+    world.ReleaseThrownWeld();
     report.released = true;
     report.release_time_s = plan_time();
-    report.release_state = world.ring_state();
+    report.release_state = world.thrown_state();
   } else if (report.dropped_early) {
     report.released = true;
-    report.release_state = world.ring_state();
+    report.release_state = world.thrown_state();
   } else {
     const double give_up_s = plan_time() + kReleaseWindow_s;
     while (plan_time() < give_up_s - 0.5 * h) {
       world.Step();
-      if (!world.RingTouches(SceneBody::kRobot)) {
+      if (!world.ThrownTouches(SceneBody::kRobot)) {
         report.released = true;
         report.release_time_s = plan_time() - h;  // touched during the previous step, not this one
-        report.release_state = world.ring_state();
+        report.release_state = world.thrown_state();
         break;
       }
     }
@@ -106,32 +107,37 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
   const RestCriteria rest;
   const long long hold_steps = static_cast<long long>(std::ceil(rest.hold_s / h - 1e-9));
   const long long max_steps = static_cast<long long>(std::ceil(options.landing_timeout_s / h - 1e-9));
-  std::vector<TrajectorySample> samples{{plan_time(), world.ring_state().X_WRing.translation()}};
-  report.flight.push_back({plan_time(), world.ring_state()});
+  std::vector<TrajectorySample> samples{{plan_time(), world.thrown_state().X_WB.translation()}};
+  report.flight.push_back({plan_time(), world.thrown_state()});
   long long slow_steps = 0;
   for (long long step = 0; step < max_steps; ++step) {
     world.Step();
-    const RingState ring = world.ring_state();
-    report.flight.push_back({plan_time(), ring});
-    samples.push_back({plan_time(), ring.X_WRing.translation()});
-    if (report.released && !report.robot_touched_after_release && world.RingTouches(SceneBody::kRobot)) {
+    const BodyState thrown = world.thrown_state();
+    report.flight.push_back({plan_time(), thrown});
+    samples.push_back({plan_time(), thrown.X_WB.translation()});
+    if (report.released && !report.robot_touched_after_release && world.ThrownTouches(SceneBody::kRobot)) {
       report.robot_touched_after_release = true;
       report.robot_touch_time_s = plan_time();
-      for (const auto& c : world.Contacts(SceneBody::kRing)) {
+      for (const auto& c : world.Contacts(world.thrown_body())) {
         if (c.body_a == "robot" || c.body_b == "robot") report.robot_touch_link = c.body_a == "robot" ? c.link_a : c.link_b;
       }
     }
-    slow_steps = RingIsSlow(ring, rest) ? slow_steps + 1 : 0;
+    slow_steps = BodyIsSlow(thrown, rest) ? slow_steps + 1 : 0;
     if (slow_steps >= hold_steps) {
       report.rested = true;
       break;
     }
   }
-  report.crossing = FindDescendingCrossing(samples, PegTopCentre(scene.peg).z());
-  report.landing_error_m = report.crossing ? LandingError(report.crossing->p_W, scene.peg)
+  const Eigen::Vector3d p_goal_W = ThrowGoal(scene);
+  report.crossing = FindDescendingCrossing(samples, p_goal_W.z());
+  report.landing_error_m = report.crossing ? (report.crossing->p_W - p_goal_W).norm()
                                            : std::numeric_limits<double>::quiet_NaN();
-  report.final_state = world.ring_state();
-  report.over_peg = EvaluateRingOverPeg(report.final_state.X_WRing, scene.ring, scene.peg);
+  report.final_state = world.thrown_state();
+  if (scene.game == Game::kPegIntoRing) {
+    report.in_ring = EvaluatePegInRing(report.final_state.X_WB, scene.peg, scene.ring.X_WRing, scene.ring);
+  } else {
+    report.over_peg = EvaluateRingOverPeg(report.final_state.X_WB, scene.ring, scene.peg);
+  }
   report.end_time_s = plan_time();
   return report;
 }

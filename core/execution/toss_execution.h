@@ -1,8 +1,10 @@
 #pragma once
-// Runs a toss plan in the physics world and measures what happened: the grasp (how far the ring
-// moved relative to the fingers before release), the release (when the ring actually left the
-// pads, and its state then), the flight (every step until the ring rests), and the landing (where
-// the centre crossed the peg-top height, the landing error there, and kOverPegDefinition at rest).
+// Runs a toss plan in the physics world and measures what happened to the thrown object (the ring,
+// or the peg in game peg_into_ring; "the ring" below stands for either): the grasp (how far it
+// moved relative to the fingers before release), the release (when it actually left the pads, and
+// its state then), the flight (every step until it rests), and the landing (where its frame's
+// origin crossed the goal's height — ThrowGoal: the peg top, or the ring top —, the landing error
+// there, and at rest kOverPegDefinition, or kPegInRingDefinition in peg_into_ring).
 //
 // Ideal grasp: the ring is welded to the hand when the fingers have closed and let go exactly at
 // the planned release instant — the planner's own accuracy, free of grasp mechanics. Real grasp:
@@ -25,13 +27,14 @@ struct ExecutionOptions {
   double landing_timeout_s = 5.0;  // after the release: stop when the ring rests, or after this
 };
 
-// The ring's state at one step of its flight (after the release).
+// The thrown object's state at one step of its flight (after the release).
 struct FlightSample {
   double t_s = 0.0;  // world time
-  RingState state;
+  BodyState state;
 };
 
 struct ExecutionReport {
+  Game game = Game::kRingOverPeg;
   bool ideal_grasp = false;
   double start_time_s = 0.0;  // world time at which the plan's t = 0 ran
   // The largest displacement of the ring's centre relative to the hand, from the end of the
@@ -40,7 +43,7 @@ struct ExecutionReport {
   double max_slip_rotation_rad = 0.0;
   // When the ring last touched the fingers (world time, relative to start_time_s like the plan's).
   double release_time_s = 0.0;
-  RingState release_state;     // the ring just after it left the pads
+  BodyState release_state;     // the ring just after it left the pads
   bool released = false;       // the ring left the fingers at all
   bool dropped_early = false;  // the ring lost the grasp before the release command
   // Did the robot touch the ring again after the release?
@@ -48,11 +51,15 @@ struct ExecutionReport {
   double robot_touch_time_s = 0.0;
   std::string robot_touch_link;  // the robot link it touched first
   std::vector<FlightSample> flight;       // from the release until rest / timeout
-  std::optional<HeightCrossing> crossing;  // the centre crossing the peg-top height (plan time)
+  std::optional<HeightCrossing> crossing;  // the frame's origin crossing the goal's height (plan time)
   double landing_error_m = 0.0;            // NaN without a crossing
   bool rested = false;
-  RingState final_state;
-  PegEncirclement over_peg;
+  BodyState final_state;
+  PegEncirclement over_peg;  // ring_over_peg only
+  PegInRing in_ring;         // peg_into_ring only
+  // Landed on target by the game's test (over_peg or in_ring), and that test's reason.
+  bool on_target() const { return game == Game::kPegIntoRing ? in_ring.in_ring : over_peg.over_peg; }
+  const std::string& target_reason() const { return game == Game::kPegIntoRing ? in_ring.reason : over_peg.reason; }
   double end_time_s = 0.0;  // plan time at the end of the run
 };
 

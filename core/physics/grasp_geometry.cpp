@@ -51,4 +51,15 @@ Eigen::Isometry3d RingPoseBetweenPads(const RobotModel& robot, const Eigen::Vect
   return X_WRing;
 }
 
+Eigen::Isometry3d PegPoseBetweenPads(const RobotModel& robot, const Eigen::VectorXd& q,
+                                     const Eigen::Isometry3d& X_WBase) {
+  const PadGeometry g = ComputePadGeometry(robot, q, X_WBase);
+  Eigen::Isometry3d X_WPeg = Eigen::Isometry3d::Identity();
+  X_WPeg.linear().col(0) = -g.pointing_W;
+  X_WPeg.linear().col(1) = g.squeeze_W;
+  X_WPeg.linear().col(2) = g.squeeze_W.cross(g.pointing_W);
+  X_WPeg.translation() = g.p_WMid;
+  return X_WPeg;
+}
+
 }  // namespace ringtoss

@@ -26,4 +26,12 @@ PadGeometry ComputePadGeometry(const RobotModel& robot, const Eigen::VectorXd& q
 Eigen::Isometry3d RingPoseBetweenPads(const RobotModel& robot, const Eigen::VectorXd& q,
                                       const Eigen::Isometry3d& X_WBase, const RingSpec& ring);
 
+// X_WPeg for a peg pinched across its side (the inverted game): its centre midway between the
+// pads, its axis along the gripper's third axis (squeeze × pointing), so that with the squeeze
+// horizontal the peg stands upright between the pads and, once they open, falls or slides out of
+// them. Frame: x = −pointing (from the peg towards the wrist, as the ring's), z the axis, y the
+// squeeze direction.
+Eigen::Isometry3d PegPoseBetweenPads(const RobotModel& robot, const Eigen::VectorXd& q,
+                                     const Eigen::Isometry3d& X_WBase);
+
 }  // namespace ringtoss

@@ -138,7 +138,7 @@ struct PhysicsWorld::Impl {
   std::optional<GripperJoints> gripper;
   std::unique_ptr<btMultiBodyGearConstraint> finger_gear;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
-  std::unique_ptr<btMultiBodyFixedConstraint> ring_weld;  // the ideal grasp, while it holds
+  std::unique_ptr<btMultiBodyFixedConstraint> weld;  // the ideal grasp of the thrown object, while it holds
 
   RingCollisionShape ring_shape;
   std::unique_ptr<btRigidBody> ring;
@@ -150,6 +150,11 @@ struct PhysicsWorld::Impl {
   std::unique_ptr<btRigidBody> platform;
   std::unique_ptr<btBoxShape> ground_shape;
   std::unique_ptr<btRigidBody> ground;
+  SceneBody thrown = SceneBody::kRing;  // the free body: the ring, or the peg in peg_into_ring
+
+  btRigidBody& ThrownBody() const { return thrown == SceneBody::kPeg ? *peg : *ring; }
+  // The thrown body's frame B from its centre-of-mass frame: the ring's centre is p_RCm off it.
+  Eigen::Vector3d p_BCm() const { return thrown == SceneBody::kPeg ? Eigen::Vector3d::Zero() : p_RCm; }
 
   // Arm reference: a held position, or a trajectory started at trajectory_start_s.
   Eigen::VectorXd hold_q;
@@ -160,7 +165,7 @@ struct PhysicsWorld::Impl {
   ~Impl() {
     // Bullet objects refer to each other: remove from the world before anything is freed.
     if (finger_gear) world->removeMultiBodyConstraint(finger_gear.get());
-    if (ring_weld) world->removeMultiBodyConstraint(ring_weld.get());
+    if (weld) world->removeMultiBodyConstraint(weld.get());
     for (auto& motor : motors) world->removeMultiBodyConstraint(motor.get());
     for (btRigidBody* body : {ring.get(), peg.get(), platform.get(), ground.get()}) {
       if (body) world->removeRigidBody(body);
@@ -265,9 +270,11 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const RobotModel& robot, const Ei
     X_CmChild.setOrigin(X_CmChild.getOrigin() - ToBt(s.p_RCm));
     compound.updateChildTransform(i, X_CmChild, /*shouldRecalculateLocalAabb=*/i + 1 == compound.getNumChildShapes());
   }
+  s.thrown = scene.game == Game::kPegIntoRing ? SceneBody::kPeg : SceneBody::kRing;
+  const bool ring_free = s.thrown == SceneBody::kRing;  // static in peg_into_ring: mass 0
   btRigidBody::btRigidBodyConstructionInfo ring_info(
-      mass.mass_kg, nullptr, s.ring_shape.compound.get(),
-      ToBt(mass.I_principal_kgm2));  // the ring frame axes are principal for every profile
+      ring_free ? mass.mass_kg : 0.0, nullptr, s.ring_shape.compound.get(),
+      ring_free ? ToBt(mass.I_principal_kgm2) : btVector3(0, 0, 0));  // the ring frame axes are principal for every profile
   ring_info.m_startWorldTransform = ToBt(scene.ring.X_WRing * Eigen::Translation3d(s.p_RCm));
   ring_info.m_friction = scene.ring.friction;
   ring_info.m_spinningFriction = scene.ring.spinning_friction_m;
@@ -275,15 +282,34 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const RobotModel& robot, const Ei
   ring_info.m_linearDamping = 0.0;
   ring_info.m_angularDamping = 0.0;
   s.ring = std::make_unique<btRigidBody>(ring_info);
-  s.ring->setActivationState(DISABLE_DEACTIVATION);
-  // Positional friction anchors: without them Bullet's velocity-level friction lets a pinched ring
-  // creep (measured: 7 mm in 2 s at 5 N grip; 0.03 mm with anchors).
-  s.ring->setCollisionFlags(s.ring->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+  if (ring_free) {
+    s.ring->setActivationState(DISABLE_DEACTIVATION);
+    // Positional friction anchors: without them Bullet's velocity-level friction lets a pinched ring
+    // creep (measured: 7 mm in 2 s at 5 N grip; 0.03 mm with anchors).
+    s.ring->setCollisionFlags(s.ring->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+  }
   s.world->addRigidBody(s.ring.get());
 
   s.peg_shape = std::make_unique<btCylinderShapeZ>(btVector3(scene.peg.radius_m, scene.peg.radius_m,
                                                              scene.peg.length_m / 2));
-  s.peg = s.MakeStatic(*s.peg_shape, scene.peg.X_WCylinder, scene.peg.friction);
+  if (s.thrown == SceneBody::kPeg) {
+    if (!(scene.peg.mass_kg > 0.0)) throw InputError("the thrown peg needs a mass > 0 kg");
+    // A solid cylinder about its centre: (3 r² + L²) m / 12 across, r² m / 2 along the axis.
+    const double m = scene.peg.mass_kg, r = scene.peg.radius_m, L = scene.peg.length_m;
+    const double I_across = m * (3.0 * r * r + L * L) / 12.0;
+    btRigidBody::btRigidBodyConstructionInfo peg_info(m, nullptr, s.peg_shape.get(),
+                                                      btVector3(I_across, I_across, 0.5 * m * r * r));
+    peg_info.m_startWorldTransform = ToBt(scene.peg.X_WCylinder);
+    peg_info.m_friction = scene.peg.friction;
+    peg_info.m_linearDamping = 0.0;
+    peg_info.m_angularDamping = 0.0;
+    s.peg = std::make_unique<btRigidBody>(peg_info);
+    s.peg->setActivationState(DISABLE_DEACTIVATION);
+    s.peg->setCollisionFlags(s.peg->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+    s.world->addRigidBody(s.peg.get());
+  } else {
+    s.peg = s.MakeStatic(*s.peg_shape, scene.peg.X_WCylinder, scene.peg.friction);
+  }
   s.platform_shape = std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(scene.platform.size_m / 2)));
   s.platform = s.MakeStatic(*s.platform_shape, scene.platform.X_WBox, scene.platform.friction);
   if (scene.ground.enabled) {
@@ -416,32 +442,46 @@ void PhysicsWorld::CommandGripperWidth(double width_m) {
 
 // --- Ideal grasp ---
 
-void PhysicsWorld::WeldRingToLink(int link) {
+void PhysicsWorld::WeldThrownToLink(int link) {
   Impl& s = *impl_;
+  const std::string name = SceneBodyName(s.thrown);
   if (link < 0 || link >= static_cast<int>(s.model.links().size())) {
-    throw InputError("no robot link " + std::to_string(link) + " to weld the ring to");
+    throw InputError("no robot link " + std::to_string(link) + " to weld the " + name + " to");
   }
-  if (s.ring_weld) throw InputError("the ring is already welded to the robot");
+  if (s.weld) throw InputError("the " + name + " is already welded to the robot");
   const int body = s.robot->BodyOfLink(link);
-  // Frames: B the link's body frame (Bullet's), C the ring's centre-of-mass frame (its body).
+  // Frames: B the link's body frame (Bullet's), C the thrown body's centre-of-mass frame (its body).
+  btRigidBody& thrown = s.ThrownBody();
   const Eigen::Isometry3d X_WB = s.robot->LinkPose(link) * s.robot->X_BL(link).inverse();
-  const Eigen::Isometry3d X_WC = ToEigen(s.ring->getWorldTransform());
+  const Eigen::Isometry3d X_WC = ToEigen(thrown.getWorldTransform());
   const Eigen::Isometry3d X_BC = X_WB.inverse() * X_WC;
-  s.ring_weld = std::make_unique<btMultiBodyFixedConstraint>(
-      &s.robot->multibody(), body, s.ring.get(), ToBt(Eigen::Vector3d(X_BC.translation())), btVector3(0, 0, 0),
+  s.weld = std::make_unique<btMultiBodyFixedConstraint>(
+      &s.robot->multibody(), body, &thrown, ToBt(Eigen::Vector3d(X_BC.translation())), btVector3(0, 0, 0),
       ToBt(Eigen::Matrix3d(X_BC.linear())), btMatrix3x3::getIdentity());
-  s.ring_weld->setMaxAppliedImpulse(1e6);
-  s.world->addMultiBodyConstraint(s.ring_weld.get());
+  s.weld->setMaxAppliedImpulse(1e6);
+  s.world->addMultiBodyConstraint(s.weld.get());
 }
 
-void PhysicsWorld::ReleaseRingWeld() {
+void PhysicsWorld::ReleaseThrownWeld() {
   Impl& s = *impl_;
-  if (!s.ring_weld) return;
-  s.world->removeMultiBodyConstraint(s.ring_weld.get());
-  s.ring_weld.reset();
+  if (!s.weld) return;
+  s.world->removeMultiBodyConstraint(s.weld.get());
+  s.weld.reset();
 }
 
-bool PhysicsWorld::ring_welded() const { return impl_->ring_weld != nullptr; }
+bool PhysicsWorld::thrown_welded() const { return impl_->weld != nullptr; }
+
+void PhysicsWorld::WeldRingToLink(int link) {
+  if (impl_->thrown != SceneBody::kRing) throw InputError("the ring is static in game peg_into_ring: weld the peg");
+  WeldThrownToLink(link);
+}
+
+Eigen::Isometry3d PhysicsWorld::ThrownPoseInLink(int link) const {
+  if (link < 0 || link >= static_cast<int>(impl_->model.links().size())) {
+    throw InputError("no robot link " + std::to_string(link));
+  }
+  return impl_->robot->LinkPose(link).inverse() * thrown_state().X_WB;
+}
 
 Eigen::Isometry3d PhysicsWorld::RingPoseInLink(int link) const {
   if (link < 0 || link >= static_cast<int>(impl_->model.links().size())) {
@@ -466,6 +506,9 @@ RingState PhysicsWorld::ring_state() const {
 void PhysicsWorld::SetRingState(const RingState& state) {
   CheckFinite(state.X_WRing, "ring");
   if (!state.v_WRing.allFinite() || !state.w_WRing.allFinite()) throw InputError("ring velocity must be finite");
+  if (impl_->thrown != SceneBody::kRing && (!state.v_WRing.isZero(0.0) || !state.w_WRing.isZero(0.0))) {
+    throw InputError("the ring is static in game peg_into_ring: it cannot be given a velocity");
+  }
   btRigidBody& ring = *impl_->ring;
   const Eigen::Isometry3d X_WCm = state.X_WRing * Eigen::Translation3d(impl_->p_RCm);
   const Eigen::Vector3d v_WCm =
@@ -488,8 +531,41 @@ void PhysicsWorld::SetRingPose(const Eigen::Isometry3d& X_WRing) {
 
 void PhysicsWorld::SetPegPose(const Eigen::Isometry3d& X_WPeg) {
   CheckFinite(X_WPeg, "peg");
+  if (impl_->thrown == SceneBody::kPeg) {
+    SetThrownState(BodyState{X_WPeg, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+    return;
+  }
   impl_->peg->setWorldTransform(ToBt(X_WPeg));
   impl_->world->updateSingleAabb(impl_->peg.get());
+}
+
+SceneBody PhysicsWorld::thrown_body() const { return impl_->thrown; }
+
+BodyState PhysicsWorld::thrown_state() const {
+  if (impl_->thrown == SceneBody::kRing) {
+    const RingState ring = ring_state();
+    return BodyState{ring.X_WRing, ring.v_WRing, ring.w_WRing};
+  }
+  const btRigidBody& peg = *impl_->peg;
+  return BodyState{ToEigen(peg.getWorldTransform()), ToEigen(peg.getLinearVelocity()), ToEigen(peg.getAngularVelocity())};
+}
+
+void PhysicsWorld::SetThrownState(const BodyState& state) {
+  if (impl_->thrown == SceneBody::kRing) {
+    SetRingState(RingState{state.X_WB, state.v_WB, state.w_WB});
+    return;
+  }
+  CheckFinite(state.X_WB, "peg");
+  if (!state.v_WB.allFinite() || !state.w_WB.allFinite()) throw InputError("peg velocity must be finite");
+  btRigidBody& peg = *impl_->peg;
+  peg.setWorldTransform(ToBt(state.X_WB));
+  peg.setInterpolationWorldTransform(peg.getWorldTransform());
+  peg.setLinearVelocity(ToBt(state.v_WB));
+  peg.setAngularVelocity(ToBt(state.w_WB));
+  peg.setInterpolationLinearVelocity(peg.getLinearVelocity());
+  peg.setInterpolationAngularVelocity(peg.getAngularVelocity());
+  peg.clearForces();
+  impl_->world->updateSingleAabb(&peg);
 }
 
 void PhysicsWorld::SetPlatformPose(const Eigen::Isometry3d& X_WPlatform) {
@@ -562,10 +638,10 @@ std::vector<ContactReport> PhysicsWorld::Contacts(std::optional<SceneBody> body)
   return reports;
 }
 
-bool PhysicsWorld::RingTouches(SceneBody body) const {
+bool PhysicsWorld::Touches(SceneBody first, SceneBody second) const {
   bool touches = false;
   ForEachSceneManifold(*impl_, [&](const btPersistentManifold& manifold, SceneBody a, SceneBody b) {
-    const bool pair = (a == SceneBody::kRing && b == body) || (b == SceneBody::kRing && a == body);
+    const bool pair = (a == first && b == second) || (b == first && a == second);
     for (int p = 0; pair && p < manifold.getNumContacts(); ++p) {
       touches = touches || manifold.getContactPoint(p).getDistance() <= kTouchDistance_m;
     }
@@ -588,7 +664,7 @@ void PhysicsWorld::Step(int steps) {
   for (int i = 0; i < steps; ++i) {
     const Eigen::VectorXd q = s.robot->q();
     const Eigen::VectorXd qd = s.robot->qd();
-    const RingState ring_before = ring_state();
+    const BodyState thrown_before = thrown_state();
 
     // The reference at the start of this step.
     q_ref = s.hold_q;
@@ -664,7 +740,7 @@ void PhysicsWorld::Step(int steps) {
     std::string failure;
     const Eigen::VectorXd q_after = s.robot->q();
     const Eigen::VectorXd qd_after = s.robot->qd();
-    const RingState ring_after = ring_state();
+    const BodyState thrown_after = thrown_state();
     if (!q_after.allFinite() || !qd_after.allFinite() || qd_after.cwiseAbs().maxCoeff() > kMaxJointSpeed) {
       int worst = 0;
       for (int k = 0; k < n; ++k) {
@@ -675,16 +751,16 @@ void PhysicsWorld::Step(int steps) {
       }
       failure = "robot joint " + model.joints()[model.movable_joints()[worst]].name + " velocity " +
                 Fmt(qd_after(worst)) + " exceeds " + Fmt(kMaxJointSpeed);
-    } else if (!ring_after.X_WRing.matrix().allFinite() || !ring_after.v_WRing.allFinite() ||
-               !ring_after.w_WRing.allFinite() || ring_after.v_WRing.norm() > kMaxSpeed_mps ||
-               ring_after.X_WRing.translation().norm() > kMaxDistance_m) {
-      failure = "ring speed " + Fmt(ring_after.v_WRing.norm()) + " m/s at " +
-                Fmt(ring_after.X_WRing.translation().norm()) + " m from the origin is absurd (limits " +
+    } else if (!thrown_after.X_WB.matrix().allFinite() || !thrown_after.v_WB.allFinite() ||
+               !thrown_after.w_WB.allFinite() || thrown_after.v_WB.norm() > kMaxSpeed_mps ||
+               thrown_after.X_WB.translation().norm() > kMaxDistance_m) {
+      failure = std::string(SceneBodyName(s.thrown)) + " speed " + Fmt(thrown_after.v_WB.norm()) + " m/s at " +
+                Fmt(thrown_after.X_WB.translation().norm()) + " m from the origin is absurd (limits " +
                 Fmt(kMaxSpeed_mps) + " m/s, " + Fmt(kMaxDistance_m) + " m)";
     }
     if (!failure.empty()) {
       s.robot->SetState(q, qd);
-      SetRingState(ring_before);
+      SetThrownState(thrown_before);
       throw SimulationError("simulation blew up at t = " + Fmt(time_s_ + h) + " s: " + failure +
                             "; stopped, state kept at t = " + Fmt(time_s_) + " s");
     }

@@ -1,7 +1,9 @@
 #pragma once
 // The physical scene in Bullet (double precision): the robot as a btMultiBody driven by a joint
-// controller, the ring as a rigid torus of capsule segments, the peg (static cylinder), the
-// platform (static box) and the ground (a large static box). One internal step of the scene's
+// controller, the ring as a rigid torus of capsule segments, the peg (a cylinder), the platform
+// (static box) and the ground (a large static box). The scene's game decides which object is the
+// thrown one, a free body: the ring (ring_over_peg; the peg is static) or the peg (peg_into_ring;
+// the ring is static). One internal step of the scene's
 // fixed time step per Step(); the same settings and commands give the same numbers every run
 // (deterministic overlapping pairs, everything rebuilt on construction).
 
@@ -71,6 +73,14 @@ struct RingState {
   Eigen::Vector3d w_WRing = Eigen::Vector3d::Zero();  // rad/s
 };
 
+// A free body's state: the pose of its frame B, the velocity of B's origin, its angular velocity.
+// The ring's B is its frame (centre, z along the axis); the peg's is its centre of mass.
+struct BodyState {
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();  // m/s
+  Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();  // rad/s
+};
+
 struct ContactReport {
   std::string body_a, link_a;  // link: a robot link name, or empty for a single-body object
   std::string body_b, link_b;
@@ -133,17 +143,29 @@ class PhysicsWorld {
 
   // --- Ring ---
   RingState ring_state() const;
-  void SetRingState(const RingState& state);  // throws InputError when not finite
+  // Throws InputError when not finite, or for a velocity on the static ring (peg_into_ring).
+  void SetRingState(const RingState& state);
   void SetRingPose(const Eigen::Isometry3d& X_WRing);
-  void SetPegPose(const Eigen::Isometry3d& X_WPeg);
+  void SetPegPose(const Eigen::Isometry3d& X_WPeg);  // a free peg is also stopped
   void SetPlatformPose(const Eigen::Isometry3d& X_WPlatform);
 
-  // --- Ideal grasp: the ring welded to a robot link (a rigid constraint) until released ---
-  // Welds the ring where it is now to URDF link `link`. Throws InputError for a bad link or when
+  // --- The thrown object: the ring (ring_over_peg) or the peg (peg_into_ring) ---
+  SceneBody thrown_body() const;
+  BodyState thrown_state() const;
+  void SetThrownState(const BodyState& state);  // throws InputError when not finite
+
+  // --- Ideal grasp: the thrown object welded to a robot link (a rigid constraint) until released ---
+  // Welds it where it is now to URDF link `link`. Throws InputError for a bad link or when
   // already welded.
+  void WeldThrownToLink(int link);
+  void ReleaseThrownWeld();  // no-op when not welded
+  bool thrown_welded() const;
+  // X_LB: the thrown object's pose in URDF link `link`'s frame, from the simulated state.
+  Eigen::Isometry3d ThrownPoseInLink(int link) const;
+  // The ring API of the study's game; they throw InputError in peg_into_ring (the ring is static).
   void WeldRingToLink(int link);
-  void ReleaseRingWeld();  // no-op when not welded
-  bool ring_welded() const;
+  void ReleaseRingWeld() { ReleaseThrownWeld(); }
+  bool ring_welded() const { return thrown_welded() && thrown_body() == SceneBody::kRing; }
   // X_LRing: the ring's pose in URDF link `link`'s frame, from the simulated state.
   Eigen::Isometry3d RingPoseInLink(int link) const;
 
@@ -153,8 +175,10 @@ class PhysicsWorld {
   void SetFriction(SceneBody body, double friction, std::optional<double> spinning_m, std::optional<double> rolling_m);
   // Contact points of the last step, optionally only those touching `body`; ordered by body names.
   std::vector<ContactReport> Contacts(std::optional<SceneBody> body = std::nullopt) const;
-  // Whether the ring touched this body during the last step.
-  bool RingTouches(SceneBody body) const;
+  // Whether two bodies touched during the last step; shorthands for the ring and the thrown object.
+  bool RingTouches(SceneBody body) const { return Touches(SceneBody::kRing, body); }
+  bool ThrownTouches(SceneBody body) const { return Touches(thrown_body(), body); }
+  bool Touches(SceneBody a, SceneBody b) const;
 
   struct Impl;  // the Bullet objects (physics_world.cpp)
 

@@ -14,6 +14,10 @@ bool RingIsSlow(const RingState& ring, const RestCriteria& criteria) {
   return ring.v_WRing.norm() < criteria.max_speed_mps && ring.w_WRing.norm() < criteria.max_angular_speed_rad_s;
 }
 
+bool BodyIsSlow(const BodyState& body, const RestCriteria& criteria) {
+  return body.v_WB.norm() < criteria.max_speed_mps && body.w_WB.norm() < criteria.max_angular_speed_rad_s;
+}
+
 RunResult RunUntil(PhysicsWorld& world, StopCondition condition, double timeout_s, const RestCriteria& criteria) {
   if (!std::isfinite(timeout_s) || timeout_s <= 0 || timeout_s > 3600) {
     throw InputError("timeout must be > 0 and <= 3600 s, got " + std::to_string(timeout_s));
@@ -24,12 +28,14 @@ RunResult RunUntil(PhysicsWorld& world, StopCondition condition, double timeout_
   RunResult result;
   long long slow_steps = 0;
   bool flew_free = false;
-  const SceneBody supports[] = {SceneBody::kPeg, SceneBody::kPlatform, SceneBody::kGround};
+  // The thrown object lands on the other one (its target), the platform or the ground.
+  const SceneBody target = world.thrown_body() == SceneBody::kRing ? SceneBody::kPeg : SceneBody::kRing;
+  const SceneBody supports[] = {target, SceneBody::kPlatform, SceneBody::kGround};
   while (result.steps < max_steps) {
     world.Step();
     ++result.steps;
     if (condition == StopCondition::kRest) {
-      slow_steps = RingIsSlow(world.ring_state(), criteria) ? slow_steps + 1 : 0;
+      slow_steps = BodyIsSlow(world.thrown_state(), criteria) ? slow_steps + 1 : 0;
       if (slow_steps >= hold_steps) {
         result.reached = true;
         break;
@@ -37,8 +43,8 @@ RunResult RunUntil(PhysicsWorld& world, StopCondition condition, double timeout_
       continue;
     }
     bool touches_support = false;
-    for (const SceneBody body : supports) touches_support = touches_support || world.RingTouches(body);
-    const bool touches_robot = world.RingTouches(SceneBody::kRobot);
+    for (const SceneBody body : supports) touches_support = touches_support || world.ThrownTouches(body);
+    const bool touches_robot = world.ThrownTouches(SceneBody::kRobot);
     if (!touches_support && !touches_robot) flew_free = true;
     if (flew_free && touches_support && !touches_robot) {
       result.reached = true;

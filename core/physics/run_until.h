@@ -1,8 +1,9 @@
 #pragma once
-// Stepping a world until something happens to the ring.
-//   rest:   the ring's speed stays below 5 mm/s and its angular speed below 0.05 rad/s for 0.2 s.
-//   landed: the ring, after flying free (touching nothing), touches the peg, the platform or the
-//           ground, and not the robot.
+// Stepping a world until something happens to the thrown object (the ring, or the peg in
+// peg_into_ring).
+//   rest:   its speed stays below 5 mm/s and its angular speed below 0.05 rad/s for 0.2 s.
+//   landed: it, after flying free (touching nothing), touches its target (the peg, or the ring),
+//           the platform or the ground, and not the robot.
 
 #include <string>
 
@@ -20,6 +21,7 @@ struct RestCriteria {
 };
 
 bool RingIsSlow(const RingState& ring, const RestCriteria& criteria);
+bool BodyIsSlow(const BodyState& body, const RestCriteria& criteria);
 
 struct RunResult {
   bool reached = false;

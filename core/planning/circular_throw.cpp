@@ -72,7 +72,7 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
   const Eigen::Vector3d up_W = -g_W.normalized();
   const double h_s = context.time_step_s;
 
-  PoseIkSolver solver(robot, context.ring_in_hand, scene.robot.X_WBase);
+  PoseIkSolver solver(robot, context.held_in_hand, scene.robot.X_WBase);
   PoseIkOptions ik;
   // A fixed number of attempts, not a wall-clock budget, so the plan is the same on a busy machine;
   // the time budget is only a backstop.
@@ -270,8 +270,8 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
       end.qdd = qdd_arm;
       plan.knots = {start, end};
 
-      plan.X_WRing_release = RingPoseInHand(context, q_r);
-      const FrameVelocity V = RingVelocityInHand(context, q_r, plan.qd_release);
+      plan.X_WHeld_release = HeldPoseInHand(context, q_r);
+      const FrameVelocity V = HeldVelocityInHand(context, q_r, plan.qd_release);
       plan.v_release_W = V.v_W;
       plan.w_release_W = V.w_W;
       plan.flight_time_s = flight_time_s;
@@ -281,13 +281,13 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
       circle.axis_point_W = axis.point_W;
       circle.axis_W = axis.axis_W;
       circle.centre_W = centre_W;
-      circle.radius_m = (plan.X_WRing_release.translation() - centre_W).norm();
+      circle.radius_m = (plan.X_WHeld_release.translation() - centre_W).norm();
       circle.travel_rad = travel_rad;
       circle.joint_rate_rad_s = rate_rad_s;
       circle.joint_acceleration_rad_s2 = accel;
       circle.constant_velocity_duration_s = T_cv;
       circle.constant_acceleration_duration_s = T_ca;
-      circle.p_release_W = plan.X_WRing_release.translation();
+      circle.p_release_W = plan.X_WHeld_release.translation();
       circle.tangent_W = plan.v_release_W.normalized();
       const Eigen::Vector3d to_goal = context.p_goal_W - circle.p_release_W;
       const Eigen::Vector3d to_goal_h = to_goal - to_goal.dot(up_W) * up_W;

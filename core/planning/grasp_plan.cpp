@@ -71,6 +71,14 @@ IkFrame HeldRingFrame(const RobotModel& robot, const Eigen::Isometry3d& X_WBase,
   return IkFrame{hand, ComputeLinkPose(robot, q, hand, X_WBase).inverse() * X_WHeld};
 }
 
+IkFrame HeldPegFrame(const RobotModel& robot, const Eigen::Isometry3d& X_WBase) {
+  const std::vector<Finger> fingers = FindFingers(robot);
+  const int hand = robot.joints()[robot.movable_joints()[fingers[0].q_index]].parent_link;
+  const Eigen::VectorXd q = robot.nominal_positions();
+  const Eigen::Isometry3d X_WHeld = PegPoseBetweenPads(robot, q, X_WBase);
+  return IkFrame{hand, ComputeLinkPose(robot, q, hand, X_WBase).inverse() * X_WHeld};
+}
+
 GraspPlan PlanGrasp(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
                     const GraspOptions& options) {
   if (!(options.pregrasp_distance_m > 0.0) || !std::isfinite(options.pregrasp_distance_m)) {
@@ -84,25 +92,29 @@ GraspPlan PlanGrasp(const Scene& scene, const RobotModel& robot, const Eigen::Ve
                      " finite joint positions");
   }
   const std::vector<Finger> fingers = FindFingers(robot);
+  const bool peg_game = scene.game == Game::kPegIntoRing;
+  const char* const thrown = ThrownObjectName(scene.game);
   GraspPlan plan;
-  plan.ring_in_hand = HeldRingFrame(robot, scene.robot.X_WBase, scene.ring);
-  plan.hand_link = plan.ring_in_hand.link;
+  plan.held_in_hand = peg_game ? HeldPegFrame(robot, scene.robot.X_WBase)
+                               : HeldRingFrame(robot, scene.robot.X_WBase, scene.ring);
+  plan.hand_link = plan.held_in_hand.link;
   const JointLimits& finger_limits = robot.joints()[robot.movable_joints()[fingers[0].q_index]].limits;
   plan.open_width_m = PadGap(robot, fingers, q_start, finger_limits.upper);
   plan.closed_width_m = PadGap(robot, fingers, q_start, finger_limits.lower);
-  plan.ring_width_m = 2.0 * scene.ring.minor_radius_m;
-  if (plan.ring_width_m >= plan.open_width_m) {
-    throw PlanError("the ring's tube (" + ShortestText(plan.ring_width_m) + " m thick) does not fit between the open pads (" +
-                    ShortestText(plan.open_width_m) + " m)");
+  plan.held_width_m = 2.0 * (peg_game ? scene.peg.radius_m : scene.ring.minor_radius_m);
+  if (plan.held_width_m >= plan.open_width_m) {
+    throw PlanError(std::string(peg_game ? "the peg (" : "the ring's tube (") + ShortestText(plan.held_width_m) +
+                    " m thick) does not fit between the open pads (" + ShortestText(plan.open_width_m) + " m)");
   }
 
-  // Candidate pinch azimuths: where the lower pad can pass beside the platform, nearest the
-  // robot's base first (shorter reach, more of the workspace left for the throw).
-  const Eigen::Isometry3d& X_WRing = scene.ring.X_WRing;
+  // Candidate azimuths, nearest the robot's base first (shorter reach, more of the workspace left
+  // for the throw). The ring: where the lower pad can pass beside the platform; the peg: every
+  // direction (the pads pinch it above the platform, checked below).
+  const Eigen::Isometry3d& X_WObject = peg_game ? scene.peg.X_WCylinder : scene.ring.X_WRing;
   const double R = scene.ring.major_radius_m;
   const double pad_reach_m = 0.5 * fingers[0].pad->box_size_m.maxCoeff();
   std::vector<double> azimuths = options.azimuths_rad;
-  if (scene.ring.profile == RingProfile::kDented) {
+  if (!peg_game && scene.ring.profile == RingProfile::kDented) {
     azimuths = {0.0};
   } else if (azimuths.empty()) {
     for (int k = 0; k < 24; ++k) azimuths.push_back(k * std::numbers::pi / 12.0);
@@ -113,9 +125,29 @@ GraspPlan PlanGrasp(const Scene& scene, const RobotModel& robot, const Eigen::Ve
   };
   std::vector<Candidate> candidates;
   const Eigen::Vector3d p_WBase = scene.robot.X_WBase.translation();
+  if (peg_game) {
+    // The pads (each reaching pad_reach_m around their centre) must pinch the peg clear of the
+    // platform's top when the peg stands over it.
+    const Eigen::Vector3d p_WPeg = X_WObject.translation();
+    const Eigen::Vector3d p_BPeg = scene.platform.X_WBox.inverse() * p_WPeg;
+    const double above_top_m = p_BPeg.z() - 0.5 * scene.platform.size_m.z();
+    if (DistanceToPlatformTop(scene.platform, p_WPeg) == 0.0 && above_top_m >= 0.0 &&
+        above_top_m < pad_reach_m + options.platform_clearance_m) {
+      throw PlanError("the peg's centre is " + ShortestText(above_top_m) + " m above the platform's top: the pads reach " +
+                      ShortestText(pad_reach_m) + " m around it and need " + ShortestText(options.platform_clearance_m) +
+                      " m clearance (use a longer peg)");
+    }
+  }
   for (double beta : azimuths) {
     if (!std::isfinite(beta)) throw InputError("grasp: azimuths must be finite");
-    const Eigen::Vector3d p_WPinch = X_WRing * Eigen::Vector3d(R * std::cos(beta), R * std::sin(beta), 0.0);
+    if (peg_game) {
+      // Where the wrist comes from: along +x of H, one pad length out.
+      const Eigen::Vector3d p_WWrist = X_WObject * Eigen::Vector3d(2.0 * pad_reach_m * std::cos(beta),
+                                                                   2.0 * pad_reach_m * std::sin(beta), 0.0);
+      candidates.push_back({beta, (p_WWrist - p_WBase).head<2>().norm()});
+      continue;
+    }
+    const Eigen::Vector3d p_WPinch = X_WObject * Eigen::Vector3d(R * std::cos(beta), R * std::sin(beta), 0.0);
     if (DistanceToPlatformTop(scene.platform, p_WPinch) < pad_reach_m + options.platform_clearance_m) continue;
     candidates.push_back({beta, (p_WPinch - p_WBase).head<2>().norm()});
   }
@@ -127,7 +159,7 @@ GraspPlan PlanGrasp(const Scene& scene, const RobotModel& robot, const Eigen::Ve
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const Candidate& a, const Candidate& b) { return a.base_distance_m < b.base_distance_m - 1e-12; });
 
-  PoseIkSolver solver(robot, plan.ring_in_hand, scene.robot.X_WBase);
+  PoseIkSolver solver(robot, plan.held_in_hand, scene.robot.X_WBase);
   PoseIkOptions ik;
   ik.timeout_ms = options.ik_timeout_ms;
   ik.max_attempts = 40;  // a fixed count, not the clock, decides: the same grasp on a busy machine
@@ -138,9 +170,9 @@ GraspPlan PlanGrasp(const Scene& scene, const RobotModel& robot, const Eigen::Ve
   for (const Candidate& c : candidates) {
     for (bool flipped : {false, true}) {
       ++plan.candidates_tried;
-      Eigen::Isometry3d X_WHeld = X_WRing * Eigen::AngleAxisd(c.azimuth_rad, Eigen::Vector3d::UnitZ());
+      Eigen::Isometry3d X_WHeld = X_WObject * Eigen::AngleAxisd(c.azimuth_rad, Eigen::Vector3d::UnitZ());
       if (flipped) X_WHeld = X_WHeld * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX());
-      // The fingers point from the pinch towards the centre (−x of H): back off along +x.
+      // The fingers point along −x of H (the ring: from the pinch towards its centre): back off along +x.
       const Eigen::Isometry3d X_WPre = Translated(X_WHeld, options.pregrasp_distance_m * X_WHeld.linear().col(0));
       const Eigen::Isometry3d X_WLift = Translated(X_WHeld, options.lift_height_m * Eigen::Vector3d::UnitZ());
       const PoseIkResult pre = solver.Solve(X_WPre, q_start, ik);
@@ -177,7 +209,7 @@ GraspPlan PlanGrasp(const Scene& scene, const RobotModel& robot, const Eigen::Ve
       return plan;
     }
   }
-  throw PlanError("no grasp of the ring is reachable (" + std::to_string(plan.candidates_tried) +
+  throw PlanError(std::string("no grasp of the ") + thrown + " is reachable (" + std::to_string(plan.candidates_tried) +
                   " candidates tried; closest: " + best_description + ")");
 }
 

@@ -1,5 +1,7 @@
 #pragma once
-// Grasp selection: an antipodal grasp across the ring's tube. The fingers pinch the tube's two flat
+// Grasp selection for the thrown object (the scene's game): the ring's tube, or the peg's side.
+//
+// The ring (ring_over_peg): an antipodal grasp across the ring's tube. The fingers pinch the tube's two flat
 // faces (the pads press along the ring's axis), with the ring's centre one major radius beyond the
 // pads along the fingers (core/physics/grasp_geometry.h). The choice left is where on the tube to
 // pinch (the azimuth β, in the ring's frame, of the pinched point) and which finger goes on which
@@ -9,6 +11,13 @@
 // (flipped: ·Rx(π)), whose +x points from the centre to the pinched tube and +z along the squeeze
 // direction — the frame RingPoseBetweenPads gives for the pads; L the hand link (the fingers'
 // parent), in which H is fixed while the ring is held (X_LH). Every pose goes through IK on H.
+//
+// The peg (peg_into_ring): the pads pinch its side, its axis along the gripper's third axis
+// (core/physics/grasp_geometry.h: PegPoseBetweenPads), at its centre. The choice is the azimuth
+// β about the peg's axis from which the fingers come (H = Peg·Rz(β), flipped ·Rx(π); +x of H
+// points from the peg towards the wrist, as the ring's does), nearest the robot first. Its H has
+// the ring's conventions (+x towards the wrist, z vertical for an upright peg), so the throw
+// planners hold either object the same way.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -37,7 +46,7 @@ struct GraspOptions {
 
 struct GraspPlan {
   int hand_link = -1;
-  IkFrame ring_in_hand;  // H in the hand link: {hand_link, X_LH}
+  IkFrame held_in_hand;  // H, the held object's frame, in the hand link: {hand_link, X_LH}
   double azimuth_rad = 0.0;
   bool flipped = false;
   Eigen::Isometry3d X_WHeld_grasp = Eigen::Isometry3d::Identity();     // H at the grasp
@@ -45,15 +54,17 @@ struct GraspPlan {
   Eigen::Isometry3d X_WHeld_lift = Eigen::Isometry3d::Identity();      // H lifted
   Eigen::VectorXd q_pregrasp, q_grasp, q_lift;  // every movable joint; fingers as in q_start
   double open_width_m = 0.0;    // pad gap commanded before the approach (fully open)
-  double ring_width_m = 0.0;    // the tube's thickness between the pads (2 r)
+  double held_width_m = 0.0;    // the object's thickness between the pads (the ring's tube 2 r, the peg's 2 r)
   double closed_width_m = 0.0;  // commanded to squeeze (fully closed; the tube stops the fingers)
   int candidates_tried = 0;
 };
 
 // The hand link and X_LH for a ring held between the pads (independent of the finger positions).
 IkFrame HeldRingFrame(const RobotModel& robot, const Eigen::Isometry3d& X_WBase, const RingSpec& ring);
+// The same for a peg held across its side.
+IkFrame HeldPegFrame(const RobotModel& robot, const Eigen::Isometry3d& X_WBase);
 
-// Chooses the grasp for the ring as it lies in `scene`, seeding IK from q_start. Throws PlanError
+// Chooses the grasp for the scene's thrown object as it lies in `scene`, seeding IK from q_start. Throws PlanError
 // naming the best attempt when no candidate is reachable; InputError for bad options.
 GraspPlan PlanGrasp(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
                     const GraspOptions& options = {});

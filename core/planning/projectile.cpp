@@ -66,10 +66,10 @@ double DiscreteLevelReleaseFlightTime(const Eigen::Vector3d& p_init_W, const Eig
 }
 
 LandingPrediction PredictLanding(const Eigen::Vector3d& p0_W, const Eigen::Vector3d& v0_W, const Eigen::Vector3d& g_W,
-                                 double h_s, const CylinderSpec& peg, double max_time_s) {
+                                 double h_s, const Eigen::Vector3d& p_goal_W, double max_time_s) {
   LandingPrediction prediction;
-  prediction.crossing = PredictDescendingCrossing(p0_W, v0_W, g_W, h_s, PegTopCentre(peg).z(), max_time_s);
-  prediction.landing_error_m = prediction.crossing ? LandingError(prediction.crossing->p_W, peg)
+  prediction.crossing = PredictDescendingCrossing(p0_W, v0_W, g_W, h_s, p_goal_W.z(), max_time_s);
+  prediction.landing_error_m = prediction.crossing ? (prediction.crossing->p_W - p_goal_W).norm()
                                                    : std::numeric_limits<double>::quiet_NaN();
   return prediction;
 }

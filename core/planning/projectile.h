@@ -35,13 +35,14 @@ double LevelReleaseFlightTime(const Eigen::Vector3d& p_init_W, const Eigen::Vect
 double DiscreteLevelReleaseFlightTime(const Eigen::Vector3d& p_init_W, const Eigen::Vector3d& p_goal_W,
                                       const Eigen::Vector3d& g_W, double h_s);
 
-// Where the ring released at (p0, v0) is predicted to cross the peg-top height in the simulator
-// (its discrete flight, no contact), and the landing error there (distance to the peg-top centre).
+// Where the thrown object released at (p0, v0) is predicted to cross the goal's height in the
+// simulator (its discrete flight, no contact), and the landing error there (distance to the goal:
+// ThrowGoal, the peg-top centre or the ring-top centre).
 struct LandingPrediction {
   std::optional<HeightCrossing> crossing;  // nullopt: never descends through the peg-top height
   double landing_error_m = 0.0;            // NaN without a crossing
 };
 LandingPrediction PredictLanding(const Eigen::Vector3d& p0_W, const Eigen::Vector3d& v0_W, const Eigen::Vector3d& g_W,
-                                 double h_s, const CylinderSpec& peg, double max_time_s = 10.0);
+                                 double h_s, const Eigen::Vector3d& p_goal_W, double max_time_s = 10.0);
 
 }  // namespace ringtoss

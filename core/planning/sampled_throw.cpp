@@ -460,7 +460,7 @@ ThrowPlan PlanSampledThrow(const ThrowContext& context, const SampledThrowOption
   const Clock::time_point deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(options.timeout_ms));
 
-  PoseIkSolver ik(robot, context.ring_in_hand, X_WBase);
+  PoseIkSolver ik(robot, context.held_in_hand, X_WBase);
   // The IK moves the chain to the hand; the trajectory commands the arm joints: they must agree.
   if (std::set<int>(ik.chain().begin(), ik.chain().end()) != std::set<int>(arm.begin(), arm.end())) {
     throw InputError("sampled throw: the arm joints must be exactly the joints between the root and the hand link");
@@ -475,7 +475,7 @@ ThrowPlan PlanSampledThrow(const ThrowContext& context, const SampledThrowOption
   const Vector3d p_WBase = X_WBase.translation();
   const Vector3d to_goal = context.p_goal_W - p_WBase;
   const double goal_azimuth_rad = std::atan2(to_goal.y(), to_goal.x());
-  const bool ring_axis_up = RingPoseInHand(context, context.q_seed).linear().col(2).z() >= 0.0;
+  const bool ring_axis_up = HeldPoseInHand(context, context.q_seed).linear().col(2).z() >= 0.0;
 
   std::mt19937_64 rng(options.rng_seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -543,7 +543,7 @@ ThrowPlan PlanSampledThrow(const ThrowContext& context, const SampledThrowOption
 
     // 6. u_r: J_arm u = (v_r, 0), minimum norm in velocity-limit units.
     const Eigen::Matrix<double, 6, Eigen::Dynamic> J_full =
-        ComputeGeometricJacobian(robot, release.q, context.ring_in_hand.link, context.ring_in_hand.X_LF.translation(),
+        ComputeGeometricJacobian(robot, release.q, context.held_in_hand.link, context.held_in_hand.X_LF.translation(),
                                  X_WBase);
     Eigen::Matrix<double, 6, Eigen::Dynamic> J_arm(6, n_arm);
     for (int a = 0; a < n_arm; ++a) J_arm.col(a) = J_full.col(arm[a]);
@@ -610,8 +610,8 @@ ThrowPlan PlanSampledThrow(const ThrowContext& context, const SampledThrowOption
     // Sample() holds zero velocity after the end; the end knot carries the release velocity.
     const VectorXd q_release = Scatter(context.q_seed, arm, end.q);
     const VectorXd qd_release = Scatter(VectorXd::Zero(robot.num_positions()), arm, trajectory.knots().back().qd);
-    const Isometry3d X_WRing = RingPoseInHand(context, q_release);
-    const FrameVelocity V_ring = RingVelocityInHand(context, q_release, qd_release);
+    const Isometry3d X_WRing = HeldPoseInHand(context, q_release);
+    const FrameVelocity V_ring = HeldVelocityInHand(context, q_release, qd_release);
     const double pose_error_m = (X_WRing.translation() - p_r_W).norm();
     const double angle_error_rad = Eigen::AngleAxisd(X_WRing.linear().transpose() * X_WRing_r.linear()).angle();
     const double velocity_error_m_s = (V_ring.v_W - v_r_W).norm();
@@ -633,7 +633,7 @@ ThrowPlan PlanSampledThrow(const ThrowContext& context, const SampledThrowOption
     plan.q_start = Scatter(context.q_seed, arm, q_0);
     plan.q_release = q_release;
     plan.qd_release = qd_release;
-    plan.X_WRing_release = X_WRing;
+    plan.X_WHeld_release = X_WRing;
     plan.v_release_W = V_ring.v_W;
     plan.w_release_W = V_ring.w_W;
     plan.flight_time_s = options.flight_time_s;

@@ -33,14 +33,14 @@ GraspStyle ParseGraspStyle(const std::string& name) {
   throw InputError("unknown grasp style '" + name + "' (expected push or sling)");
 }
 
-Eigen::Isometry3d RingPoseInHand(const ThrowContext& context, const Eigen::VectorXd& q) {
-  return ComputeLinkPose(*context.robot, q, context.ring_in_hand.link, context.scene->robot.X_WBase) *
-         context.ring_in_hand.X_LF;
+Eigen::Isometry3d HeldPoseInHand(const ThrowContext& context, const Eigen::VectorXd& q) {
+  return ComputeLinkPose(*context.robot, q, context.held_in_hand.link, context.scene->robot.X_WBase) *
+         context.held_in_hand.X_LF;
 }
 
-FrameVelocity RingVelocityInHand(const ThrowContext& context, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+FrameVelocity HeldVelocityInHand(const ThrowContext& context, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
   const Eigen::Matrix<double, 6, Eigen::Dynamic> J =
-      ComputeGeometricJacobian(*context.robot, q, context.ring_in_hand.link, context.ring_in_hand.X_LF.translation(),
+      ComputeGeometricJacobian(*context.robot, q, context.held_in_hand.link, context.held_in_hand.X_LF.translation(),
                                context.scene->robot.X_WBase);
   const Eigen::Matrix<double, 6, 1> V = J * qd;
   return FrameVelocity{V.head<3>(), V.tail<3>()};

@@ -1,6 +1,7 @@
 #pragma once
 // What a throw planner produces: the arm's joint trajectory from rest at the throw's start to the
-// release instant, and the ring's planned state at release. Shared by the circular strategy
+// release instant, and the thrown object's planned state at release (the ring's, or the peg's in
+// game peg_into_ring: "the ring" below stands for either). Shared by the circular strategy
 // (circular_throw.h) and the sampled strategy (sampled_throw.h); the workflow (toss_plan.h) puts
 // it between the pre-throw and the follow-through. World frame W, SI units.
 
@@ -33,15 +34,17 @@ GraspStyle ParseGraspStyle(const std::string& name);  // "push" | "sling"; Input
 struct ThrowContext {
   const RobotModel* robot = nullptr;
   const Scene* scene = nullptr;
-  // The ring's frame (centre, z along its axis) fixed in the hand while grasped: IK on this frame
-  // places the ring itself, not the gripper.
-  IkFrame ring_in_hand;
+  // The held object's frame H fixed in the hand while grasped (the ring's: centre, z along its
+  // axis; the peg's: centre of mass, z along its axis; +x towards the wrist): IK on this frame
+  // places the object itself, not the gripper.
+  IkFrame held_in_hand;
   // The robot's configuration when the throw planning starts (the lifted grasp; every joint,
   // fingers closed on the ring). Seeds IK; joints outside the arm keep their values.
   Eigen::VectorXd q_seed;
   // Movable joints the planner may move (the arm: iiwa_joint_1..7), as indices into q.
   std::vector<int> arm_q_indices;
-  // Where the ring's centre should pass: the centre of the peg's top face.
+  // Where H's origin should pass: ThrowGoal (the centre of the peg's top face; in peg_into_ring,
+  // the ring's centre at its top's height).
   Eigen::Vector3d p_goal_W = Eigen::Vector3d::Zero();
   double time_step_s = 0.001;  // the simulator's step, for the discrete-flight correction
   GraspStyle grasp_style = GraspStyle::kPush;
@@ -90,7 +93,7 @@ struct ThrowPlan {
   Eigen::VectorXd q_release;  // every movable joint, at release
   Eigen::VectorXd qd_release; // every movable joint, at release (0 off the arm)
   // The ring's planned state at release: pose, velocity of its centre, angular velocity.
-  Eigen::Isometry3d X_WRing_release = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WHeld_release = Eigen::Isometry3d::Identity();
   Eigen::Vector3d v_release_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d w_release_W = Eigen::Vector3d::Zero();
   double flight_time_s = 0.0;  // planned, release to the goal's height
@@ -98,13 +101,13 @@ struct ThrowPlan {
   std::optional<SampledThrowStats> sampled;  // sampled strategy
 };
 
-// The ring frame's spatial velocity at (q, qd): linear velocity of its origin and angular velocity.
+// The held frame's spatial velocity at (q, qd): linear velocity of its origin and angular velocity.
 struct FrameVelocity {
   Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d w_W = Eigen::Vector3d::Zero();
 };
-FrameVelocity RingVelocityInHand(const ThrowContext& context, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
-// X_WRing at q for the ring held in the hand.
-Eigen::Isometry3d RingPoseInHand(const ThrowContext& context, const Eigen::VectorXd& q);
+FrameVelocity HeldVelocityInHand(const ThrowContext& context, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+// X_WHeld at q for the object held in the hand.
+Eigen::Isometry3d HeldPoseInHand(const ThrowContext& context, const Eigen::VectorXd& q);
 
 }  // namespace ringtoss

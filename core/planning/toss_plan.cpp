@@ -97,7 +97,7 @@ std::vector<Eigen::VectorXd> StraightLine(const RobotModel& robot, const Scene& 
                                           const Eigen::Isometry3d& X_WFrom, const Eigen::Isometry3d& X_WTo,
                                           const Eigen::VectorXd& q_from, const Eigen::VectorXd& q_to, int pieces,
                                           const KnotBuilder& b) {
-  PoseIkSolver solver(robot, grasp.ring_in_hand, scene.robot.X_WBase);
+  PoseIkSolver solver(robot, grasp.held_in_hand, scene.robot.X_WBase);
   PoseIkOptions ik;
   ik.timeout_ms = 1000.0;
   ik.max_attempts = 40;
@@ -133,8 +133,8 @@ void FollowThrough(const RobotModel& robot, const Scene& scene, const GraspPlan&
               const std::vector<int>& arm, const TossPlanOptions& options, KnotBuilder& b) {
   const int n = static_cast<int>(arm.size());
   const double h = options.time_step_s;
-  const int link = grasp.ring_in_hand.link;
-  const Eigen::Vector3d p_LH = grasp.ring_in_hand.X_LF.translation();
+  const int link = grasp.held_in_hand.link;
+  const Eigen::Vector3d p_LH = grasp.held_in_hand.X_LF.translation();
   Eigen::VectorXd q = throw_plan.q_release;
   Eigen::VectorXd qd = throw_plan.qd_release;
   Eigen::Vector3d back_W = -throw_plan.v_release_W;
@@ -225,10 +225,10 @@ ThrowContext MakeThrowContext(const Scene& scene, const RobotModel& robot, const
   ThrowContext c;
   c.robot = &robot;
   c.scene = &scene;
-  c.ring_in_hand = grasp.ring_in_hand;
+  c.held_in_hand = grasp.held_in_hand;
   c.q_seed = grasp.q_lift;
   c.arm_q_indices = ArmQIndices(robot);
-  c.p_goal_W = PegTopCentre(scene.peg);
+  c.p_goal_W = ThrowGoal(scene);
   c.time_step_s = time_step_s;
   c.grasp_style = grasp_style;
   return c;
@@ -258,7 +258,7 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
   if (plan.joint_names != throw_plan.joint_names) {
     throw InputError("the throw plan commands other joints than the arm's");
   }
-  plan.p_goal_W = PegTopCentre(scene.peg);
+  plan.p_goal_W = ThrowGoal(scene);
   KnotBuilder b(robot, plan.arm_q_indices);
   auto segment = [&](const std::string& phase) { plan.segments.push_back({phase, b.now_s(), b.now_s()}); };
   auto close_segment = [&] { plan.segments.back().end_time_s = b.now_s(); };
@@ -288,7 +288,7 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
   segment("close");
   b.knots().back().phase = "close";
   b.knots().back().gripper_width_m = grasp.closed_width_m;
-  const double close_s = 0.5 * (grasp.open_width_m - grasp.ring_width_m) / options.gripper_speed_mps + options.close_settle_s;
+  const double close_s = 0.5 * (grasp.open_width_m - grasp.held_width_m) / options.gripper_speed_mps + options.close_settle_s;
   b.Rest(b.now_s() + close_s, b.Arm(grasp.q_grasp));
   close_segment();
 
@@ -377,8 +377,8 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
     throw PlanError("the plan breaks a limit: " + DescribeLimitViolation(*plan.limit_violation, robot) +
                     " (plan with --ignore-limits to keep it anyway)");
   }
-  plan.predicted = PredictLanding(throw_plan.X_WRing_release.translation(), throw_plan.v_release_W, scene.gravity_W,
-                                  options.time_step_s, scene.peg);
+  plan.predicted = PredictLanding(throw_plan.X_WHeld_release.translation(), throw_plan.v_release_W, scene.gravity_W,
+                                  options.time_step_s, plan.p_goal_W);
   return plan;
 }
 

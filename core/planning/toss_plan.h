@@ -1,10 +1,11 @@
 #pragma once
-// The whole toss as one time-stamped joint trajectory of the arm, with gripper commands and phase
-// labels: pregrasp → grasp → close (squeeze with the force limit) → lift → pre-throw (a slow move
-// to the throw's start) → settle → throw → release (the fingers open) → follow-through (the arm
-// stops within its limits). Every move between two rests is a quintic from rest to rest (or
-// through Cartesian waypoints for the straight approach and lift) timed to stay within a fraction
-// of every joint's velocity and acceleration limit; the throw is the strategy's own trajectory.
+// The whole toss (of the ring, or of the peg in game peg_into_ring) as one time-stamped joint
+// trajectory of the arm, with gripper commands and phase labels: pregrasp → grasp → close (squeeze
+// with the force limit) → lift → pre-throw (a slow move to the throw's start) → settle → throw →
+// release (the fingers open) → follow-through (the arm stops within its limits). Every move
+// between two rests is a quintic from rest to rest (or through Cartesian waypoints for the
+// straight approach and lift) timed to stay within a fraction of every joint's velocity and
+// acceleration limit; the throw is the strategy's own trajectory.
 // The whole trajectory is checked against the limits; a plan that breaks one is refused with the
 // limit it breaks, unless ignore_limits (then the violation is kept in the plan).
 
@@ -68,13 +69,14 @@ struct TossPlan {
   double release_time_s = 0.0;             // the planned release instant (trajectory time)
   double release_command_time_s = 0.0;     // when the fingers are told to open
   double end_time_s = 0.0;
-  Eigen::Vector3d p_goal_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_goal_W = Eigen::Vector3d::Zero();  // ThrowGoal: the peg-top or the ring-top centre
   LandingPrediction predicted;             // the planned release state's discrete flight
   std::optional<LimitViolation> limit_violation;  // only with ignore_limits
   JointTrajectory Trajectory(const RobotModel& robot) const { return JointTrajectory(robot, joint_names, knots); }
 };
 
-// The context the throw planners work in, for a ring held as `grasp` says, starting from its lift.
+// The context the throw planners work in, for the scene's thrown object (the ring, or the peg)
+// held as `grasp` says, starting from its lift.
 ThrowContext MakeThrowContext(const Scene& scene, const RobotModel& robot, const GraspPlan& grasp,
                               GraspStyle grasp_style, double time_step_s);
 

@@ -14,6 +14,14 @@ enum class RingProfile { kRound, kFlat, kDented };
 
 const char* RingProfileName(RingProfile profile);
 
+// Which object the robot throws at which (scene key `game`): the ring over the static peg (the
+// study's game), or the inverted game of its §V end, the peg into the ring lying on the floor (the
+// ring static, the peg a free body standing on the platform).
+enum class Game { kRingOverPeg, kPegIntoRing };
+const char* GameName(Game game);           // "ring_over_peg" | "peg_into_ring"
+const char* ThrownObjectName(Game game);   // "ring" | "peg"
+const char* TargetObjectName(Game game);   // "peg" | "ring"
+
 struct RobotSpec {
   std::filesystem::path urdf_path;  // as resolved (relative to the scene file's folder)
   Eigen::Isometry3d X_WBase = Eigen::Isometry3d::Identity();  // pose of the URDF root link
@@ -27,7 +35,7 @@ struct RobotSpec {
 struct RingSpec {
   double major_radius_m = 0.10;  // centre of the tube to the ring's axis
   double minor_radius_m = 0.03;  // tube radius
-  double mass_kg = 0.001;
+  double mass_kg = 0.001;          // unused in peg_into_ring (the ring is static there)
   double friction = 1.0;           // sliding friction coefficient
   double spinning_friction_m = 0.0;  // torsional friction, a length (Bullet's convention)
   double rolling_friction_m = 0.0;
@@ -42,10 +50,12 @@ struct BoxSpec {
   Eigen::Isometry3d X_WBox = Eigen::Isometry3d::Identity();
 };
 
-// A static cylinder (the peg). Its frame is at the cylinder's centre, z along its axis.
+// The peg: a cylinder, static in ring_over_peg, a free body of mass_kg in peg_into_ring. Its frame
+// is at the cylinder's centre (its centre of mass), z along its axis.
 struct CylinderSpec {
   double radius_m = 0.0;
   double length_m = 0.0;
+  double mass_kg = 0.0;  // > 0 in peg_into_ring; 0 (static) in ring_over_peg
   double friction = 1.0;
   Eigen::Isometry3d X_WCylinder = Eigen::Isometry3d::Identity();
 };
@@ -58,6 +68,7 @@ struct GroundSpec {
 
 struct Scene {
   std::filesystem::path source_path;  // the scene file, as given to the loader
+  Game game = Game::kRingOverPeg;
   RobotSpec robot;
   RingSpec ring;
   BoxSpec platform;

@@ -38,6 +38,17 @@ const char* RingProfileName(RingProfile profile) {
   return "unknown";
 }
 
+const char* GameName(Game game) {
+  switch (game) {
+    case Game::kRingOverPeg: return "ring_over_peg";
+    case Game::kPegIntoRing: return "peg_into_ring";
+  }
+  return "unknown";
+}
+
+const char* ThrownObjectName(Game game) { return game == Game::kPegIntoRing ? "peg" : "ring"; }
+const char* TargetObjectName(Game game) { return game == Game::kPegIntoRing ? "ring" : "peg"; }
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -49,13 +60,14 @@ constexpr double kLimitTolerance = 1e-9;
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 // Known keys of each map, in the order the docs list them.
-const std::vector<std::string> kTopKeys = {"robot", "ring", "platform", "peg", "ground", "gravity", "time_step"};
+const std::vector<std::string> kTopKeys = {"robot",  "ring",    "platform", "peg",
+                                           "ground", "gravity", "time_step", "game"};
 const std::vector<std::string> kRobotKeys = {"urdf",          "base", "initial_positions", "initial_positions_deg",
                                              "acceleration_limits", "gripper_force_limit", "tool_frame"};
 const std::vector<std::string> kRingKeys = {"major_radius",     "minor_radius", "mass", "friction", "spinning_friction",
                                             "rolling_friction", "profile",      "pose"};
 const std::vector<std::string> kPlatformKeys = {"size", "friction", "pose"};
-const std::vector<std::string> kPegKeys = {"radius", "length", "friction", "pose"};
+const std::vector<std::string> kPegKeys = {"radius", "length", "mass", "friction", "pose"};
 const std::vector<std::string> kGroundKeys = {"enabled", "height", "friction"};
 const std::vector<std::string> kPoseKeys = {"xyz", "rpy", "rpy_deg"};
 
@@ -368,7 +380,17 @@ class SceneParser {
     return input;
   }
 
-  void ParseRing(const Map& map, RingSpec& ring) const {
+  Game ParseGame(const Map& map) const {
+    const auto e = map.Find("game");
+    if (!e) return Game::kRingOverPeg;
+    const std::string name = e->value.IsScalar() ? e->value.Scalar() : "";
+    for (const Game game : {Game::kRingOverPeg, Game::kPegIntoRing}) {
+      if (name == GameName(game)) return game;
+    }
+    Fail(e->line, e->path + " must be one of ring_over_peg, peg_into_ring, got " + Describe(e->value));
+  }
+
+  void ParseRing(const Map& map, Game game, RingSpec& ring) const {
     const Map m(*this, map.Require("ring"), kRingKeys);
     const Entry major = m.Require("major_radius");
     const Entry minor = m.Require("minor_radius");
@@ -378,7 +400,12 @@ class SceneParser {
       Fail(minor.line, minor.path + " must be < " + major.path + " (" + minor.value.Scalar() +
                            " >= " + major.value.Scalar() + ")");
     }
-    ring.mass_kg = Positive(m.Require("mass"));
+    // The ring is static in peg_into_ring: a mass there would claim otherwise.
+    if (game == Game::kRingOverPeg) {
+      ring.mass_kg = Positive(m.Require("mass"));
+    } else if (auto e = m.Find("mass")) {
+      Fail(e->line, e->path + " is not used in game peg_into_ring (the ring lies static); remove it");
+    }
     if (auto e = m.Find("friction")) ring.friction = NonNegative(*e);
     if (auto e = m.Find("spinning_friction")) ring.spinning_friction_m = NonNegative(*e);
     if (auto e = m.Find("rolling_friction")) ring.rolling_friction_m = NonNegative(*e);
@@ -412,10 +439,19 @@ class SceneParser {
     box.X_WBox = Pose(m.Require("pose"));
   }
 
-  void ParsePeg(const Map& map, CylinderSpec& peg) const {
-    const Map m(*this, map.Require("peg"), kPegKeys);
+  void ParsePeg(const Map& map, Game game, CylinderSpec& peg) const {
+    const Entry self = map.Require("peg");
+    const Map m(*this, self, kPegKeys);
     peg.radius_m = Positive(m.Require("radius"));
     peg.length_m = Positive(m.Require("length"));
+    // The peg is thrown (a free body) in peg_into_ring only.
+    const auto mass = m.Find("mass");
+    if (game == Game::kPegIntoRing) {
+      if (!mass) Fail(self.line, "peg.mass is required but missing from peg (game peg_into_ring throws the peg)");
+      peg.mass_kg = Positive(*mass);
+    } else if (mass) {
+      Fail(mass->line, mass->path + " is only for game peg_into_ring (in ring_over_peg the peg is static)");
+    }
     if (auto e = m.Find("friction")) peg.friction = NonNegative(*e);
     peg.X_WCylinder = Pose(m.Require("pose"));
   }
@@ -565,10 +601,11 @@ LoadedScene SceneParser::Parse(std::string_view text) {
   Scene scene;
   scene.source_path = source_;
   const Map top(*this, Entry{"", LineOf(root, 1), root}, kTopKeys);
+  scene.game = ParseGame(top);
   const RobotInput robot_input = ParseRobot(top, scene);
-  ParseRing(top, scene.ring);
+  ParseRing(top, scene.game, scene.ring);
   ParsePlatform(top, scene.platform);
-  ParsePeg(top, scene.peg);
+  ParsePeg(top, scene.game, scene.peg);
   ParseGround(top, scene.ground);
   if (auto e = top.Find("gravity")) scene.gravity_W = Vector3(*e);
   if (auto e = top.Find("time_step")) {

@@ -76,7 +76,7 @@ const Fixture& GetFixture() {
 
 bool SameThrow(const ThrowPlan& a, const ThrowPlan& b) {
   return a.joint_names == b.joint_names && a.q_start == b.q_start && a.q_release == b.q_release &&
-         a.v_release_W == b.v_release_W && a.X_WRing_release.matrix() == b.X_WRing_release.matrix();
+         a.v_release_W == b.v_release_W && a.X_WHeld_release.matrix() == b.X_WHeld_release.matrix();
 }
 
 bool SameToss(const TossPlan& a, const TossPlan& b) {

@@ -108,14 +108,14 @@ TEST_F(PhysicsWorldTest, ClosedGripperHoldsTheRingAgainstGravity) {
   world->CloseGripper();
   world->Step(700);  // close at the grasp speed (0.5 s for the reference to reach the command) and settle
   const int hand = robot.GetLinkIndex("wsg_body");
-  auto ring_in_hand = [&]() -> Eigen::Vector3d {
+  auto held_in_hand = [&]() -> Eigen::Vector3d {
     return (world->LinkPose(hand).inverse() * world->ring_state().X_WRing).translation();
   };
-  const Eigen::Vector3d before = ring_in_hand();
+  const Eigen::Vector3d before = held_in_hand();
   EXPECT_NEAR(world->gripper_force_N(), world->gripper_force_limit_N(), 1e-6);
   EXPECT_DOUBLE_EQ(world->gripper_force_limit_N(), 40.0);
   world->Step(2000);
-  EXPECT_LT((ring_in_hand() - before).norm(), 1e-3);
+  EXPECT_LT((held_in_hand() - before).norm(), 1e-3);
   EXPECT_TRUE(world->RingTouches(SceneBody::kRobot));
   EXPECT_FALSE(world->RingTouches(SceneBody::kGround));
 }
@@ -131,12 +131,12 @@ TEST_F(PhysicsWorldTest, DirectContactSolverHoldsTheRingWithoutSinking) {
   world.CloseGripper();
   world.Step(700);
   const int hand = robot.GetLinkIndex("wsg_body");
-  auto ring_in_hand = [&]() -> Eigen::Vector3d {
+  auto held_in_hand = [&]() -> Eigen::Vector3d {
     return (world.LinkPose(hand).inverse() * world.ring_state().X_WRing).translation();
   };
-  const Eigen::Vector3d before = ring_in_hand();
+  const Eigen::Vector3d before = held_in_hand();
   world.Step(2000);
-  EXPECT_LT((ring_in_hand() - before).norm(), 1e-4);
+  EXPECT_LT((held_in_hand() - before).norm(), 1e-4);
   EXPECT_NEAR(world.gripper_force_N(), 40.0, 1e-6);
   // Exact contact impulses: the pads stand on the 60 mm tube instead of sinking ~0.5 mm into it.
   EXPECT_NEAR(world.gripper_width_m(), 2 * state_.scene().ring.minor_radius_m, 1e-4);

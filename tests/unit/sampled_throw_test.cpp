@@ -56,7 +56,7 @@ std::unique_ptr<ThrowSetup> MakeSetup(GraspStyle style = GraspStyle::kPush) {
   const Isometry3d X_WRing = RingPoseBetweenPads(robot, q, scene.robot.X_WBase, scene.ring);
   s.context.robot = &s.loaded.robot;
   s.context.scene = &s.loaded.scene;
-  s.context.ring_in_hand = {.link = hand, .X_LF = ComputeLinkPose(robot, q, hand, scene.robot.X_WBase).inverse() * X_WRing};
+  s.context.held_in_hand = {.link = hand, .X_LF = ComputeLinkPose(robot, q, hand, scene.robot.X_WBase).inverse() * X_WRing};
   s.context.q_seed = q;
   for (int j = 1; j <= 7; ++j) {
     s.context.arm_q_indices.push_back(robot.joints()[robot.GetJointIndex("iiwa_joint_" + std::to_string(j))].q_index);
@@ -132,12 +132,12 @@ void ExpectValidPlan(const ThrowSetup& s, const ThrowPlan& plan, const SampledTh
 
   // The ring at release, by FK and the Jacobian of the hand link at the ring's centre.
   const Isometry3d X_WRing =
-      ComputeLinkPose(robot, plan.q_release, c.ring_in_hand.link, scene.robot.X_WBase) * c.ring_in_hand.X_LF;
-  EXPECT_LT((X_WRing.translation() - plan.X_WRing_release.translation()).norm(), 1e-9);
-  EXPECT_LT(Eigen::AngleAxisd(X_WRing.linear().transpose() * plan.X_WRing_release.linear()).angle(), 1e-9);
+      ComputeLinkPose(robot, plan.q_release, c.held_in_hand.link, scene.robot.X_WBase) * c.held_in_hand.X_LF;
+  EXPECT_LT((X_WRing.translation() - plan.X_WHeld_release.translation()).norm(), 1e-9);
+  EXPECT_LT(Eigen::AngleAxisd(X_WRing.linear().transpose() * plan.X_WHeld_release.linear()).angle(), 1e-9);
   EXPECT_GT(std::abs(X_WRing.linear().col(2).z()), 1.0 - 1e-6) << "ring axis not vertical";
-  const Eigen::Matrix<double, 6, 1> V = ComputeGeometricJacobian(robot, plan.q_release, c.ring_in_hand.link,
-                                                                 c.ring_in_hand.X_LF.translation(), scene.robot.X_WBase) *
+  const Eigen::Matrix<double, 6, 1> V = ComputeGeometricJacobian(robot, plan.q_release, c.held_in_hand.link,
+                                                                 c.held_in_hand.X_LF.translation(), scene.robot.X_WBase) *
                                         plan.qd_release;
   EXPECT_LT((V.head<3>() - plan.v_release_W).norm(), 1e-9);
   EXPECT_LT((V.tail<3>() - plan.w_release_W).norm(), 1e-9);
@@ -206,7 +206,7 @@ TEST(SampledThrowTest, SameSeedSamePlan) {
   // Another seed draws another release point.
   options.rng_seed = 8;
   const ThrowPlan other = PlanSampledThrow(s->context, options);
-  EXPECT_GT((other.X_WRing_release.translation() - a.X_WRing_release.translation()).norm(), 1e-6);
+  EXPECT_GT((other.X_WHeld_release.translation() - a.X_WHeld_release.translation()).norm(), 1e-6);
 }
 
 TEST(SampledThrowTest, ImpossibleThrowIsAPlanErrorWithStats) {

@@ -56,16 +56,16 @@ TEST_F(TossPlanTest, ThrowEndsAtThePlannedReleaseVelocity) {
     qd(traj.q_indices()[i]) = s.qd(i);
   }
   // Independent of the planner: FK and Jacobian of the held ring frame.
-  const auto J = ComputeGeometricJacobian(loaded_->robot, q, p.grasp.ring_in_hand.link,
-                                          p.grasp.ring_in_hand.X_LF.translation(), loaded_->scene.robot.X_WBase);
+  const auto J = ComputeGeometricJacobian(loaded_->robot, q, p.grasp.held_in_hand.link,
+                                          p.grasp.held_in_hand.X_LF.translation(), loaded_->scene.robot.X_WBase);
   const Eigen::Vector3d v_W = (J * qd).head<3>();
   EXPECT_LT((v_W - t.v_release_W).norm(), 1e-9);
-  const Eigen::Isometry3d X_WRing = ComputeLinkPose(loaded_->robot, q, p.grasp.ring_in_hand.link,
-                                                    loaded_->scene.robot.X_WBase) * p.grasp.ring_in_hand.X_LF;
-  EXPECT_LT((X_WRing.translation() - t.X_WRing_release.translation()).norm(), 1e-9);
+  const Eigen::Isometry3d X_WRing = ComputeLinkPose(loaded_->robot, q, p.grasp.held_in_hand.link,
+                                                    loaded_->scene.robot.X_WBase) * p.grasp.held_in_hand.X_LF;
+  EXPECT_LT((X_WRing.translation() - t.X_WHeld_release.translation()).norm(), 1e-9);
   // Level release, ring flat.
   EXPECT_NEAR(t.v_release_W.z(), 0.0, 1e-9);
-  EXPECT_NEAR(std::abs(t.X_WRing_release.linear().col(2).z()), 1.0, 1e-6);
+  EXPECT_NEAR(std::abs(t.X_WHeld_release.linear().col(2).z()), 1.0, 1e-6);
 }
 
 TEST_F(TossPlanTest, ConstantAccelerationMatchesTheConstantVelocityDerivation) {
