@@ -305,7 +305,9 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const RobotModel& robot, const Ei
     peg_info.m_angularDamping = 0.0;
     s.peg = std::make_unique<btRigidBody>(peg_info);
     s.peg->setActivationState(DISABLE_DEACTIVATION);
-    s.peg->setCollisionFlags(s.peg->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+    // No friction anchors (unlike the ring): anchored to the opening pads, the released peg was
+    // dragged sideways for 44 ms (0.3 m/s off the planned release velocity, 5.5 cm landing
+    // error); without them it leaves in 6 ms, and the 19 N pinch holds it to 1 mm anyway.
     s.world->addRigidBody(s.peg.get());
   } else {
     s.peg = s.MakeStatic(*s.peg_shape, scene.peg.X_WCylinder, scene.peg.friction);

@@ -125,6 +125,8 @@ GraspPlan PlanGrasp(const Scene& scene, const RobotModel& robot, const Eigen::Ve
   };
   std::vector<Candidate> candidates;
   const Eigen::Vector3d p_WBase = scene.robot.X_WBase.translation();
+  const Eigen::Vector3d up_W = scene.gravity_W.norm() > 0.0 ? Eigen::Vector3d(-scene.gravity_W.normalized())
+                                                            : Eigen::Vector3d::UnitZ();
   if (peg_game) {
     // The pads (each reaching pad_reach_m around their centre) must pinch the peg clear of the
     // platform's top when the peg stands over it.
@@ -172,8 +174,11 @@ GraspPlan PlanGrasp(const Scene& scene, const RobotModel& robot, const Eigen::Ve
       ++plan.candidates_tried;
       Eigen::Isometry3d X_WHeld = X_WObject * Eigen::AngleAxisd(c.azimuth_rad, Eigen::Vector3d::UnitZ());
       if (flipped) X_WHeld = X_WHeld * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX());
-      // The fingers point along −x of H (the ring: from the pinch towards its centre): back off along +x.
-      const Eigen::Isometry3d X_WPre = Translated(X_WHeld, options.pregrasp_distance_m * X_WHeld.linear().col(0));
+      // The ring: the fingers point along −x of H (from the pinch towards its centre): back off
+      // along +x. The peg: come down onto it from above, the open pads straddling it all the way
+      // (backing off sideways, the hand's move to the pregrasp sweeps into the standing peg).
+      const Eigen::Vector3d approach_W = peg_game ? up_W : Eigen::Vector3d(X_WHeld.linear().col(0));
+      const Eigen::Isometry3d X_WPre = Translated(X_WHeld, options.pregrasp_distance_m * approach_W);
       const Eigen::Isometry3d X_WLift = Translated(X_WHeld, options.lift_height_m * Eigen::Vector3d::UnitZ());
       const PoseIkResult pre = solver.Solve(X_WPre, q_start, ik);
       if (!pre.solved) {
