@@ -1,6 +1,7 @@
 // Free flight: the closed forms against their own recursion and against Bullet itself (a ring
 // compound in a btDiscreteDynamicsWorld under gravity, no contact), crossing prediction against
-// brute-force stepping and an exact straight-line case, and the over-peg test on built poses.
+// brute-force stepping and an exact straight-line case, and the over-peg and in-ring tests on
+// built poses.
 
 #include "core/analysis/flight.h"
 
@@ -285,6 +286,65 @@ TEST(LandingError, DistanceToPegTopCentre) {
   EXPECT_LT((PegTopCentre(peg) - Vector3d(0.0, 0.76, 0.25)).norm(), 1e-15);
   EXPECT_NEAR(LandingError(Vector3d(0.0, 0.76, 0.25), peg), 0.0, 1e-15);
   EXPECT_NEAR(LandingError(Vector3d(0.03, 0.80, 0.25), peg), 0.05, 1e-12);
+}
+
+// The inverted game's test on poses whose answer geometry alone decides (R 0.10, r 0.03: hole
+// radius 0.07; ring flat on the floor at (0, 0.7), its mean plane at z 0.03).
+TEST(PegInRing, ConstructedPoses) {
+  RingSpec ring;
+  ring.X_WRing = MakePose(Vector3d(0.0, 0.70, 0.03), Vector3d(0.0, 0.0, 0.0));
+  CylinderSpec peg;
+  peg.radius_m = 0.015;
+  peg.length_m = 0.12;
+  auto eval = [&](const Vector3d& p, const Vector3d& rpy) {
+    return EvaluatePegInRing(MakePose(p, rpy), peg, ring.X_WRing, ring);
+  };
+  // Standing on the floor at the ring's centre: in, its axis on the ring's axis.
+  const PegInRing centred = eval(Vector3d(0.0, 0.70, 0.06), Vector3d::Zero());
+  EXPECT_TRUE(centred.in_ring) << centred.reason;
+  EXPECT_NEAR(centred.hole_offset_m, 0.0, 1e-12);
+  // Standing 10 cm off the centre (on the tube's footprint): not in.
+  const PegInRing aside = eval(Vector3d(0.10, 0.70, 0.06), Vector3d::Zero());
+  EXPECT_FALSE(aside.in_ring);
+  EXPECT_NEAR(aside.hole_offset_m, 0.10, 1e-12);
+  EXPECT_NE(aside.reason.find("outside the hole"), std::string::npos) << aside.reason;
+  // Near the rim: 6.9 cm off is in, 7.1 cm is not.
+  EXPECT_TRUE(eval(Vector3d(0.0, 0.70 + 0.069, 0.06), Vector3d::Zero()).in_ring);
+  EXPECT_FALSE(eval(Vector3d(0.0, 0.70 - 0.071, 0.06), Vector3d::Zero()).in_ring);
+  // Lying flat inside the hole (0.12 m long in a 0.14 m hole): in, though its axis never threads
+  // the ring's plane.
+  const PegInRing lying = eval(Vector3d(0.0, 0.70, 0.015), Vector3d(0.0, kPi / 2, 0.0));
+  EXPECT_TRUE(lying.in_ring) << lying.reason;
+  EXPECT_NEAR(lying.height_m, -0.015, 1e-12);
+  // Lying on top of the tube (axis 0.075 m up, above the slab |z - 0.03| <= 0.03): not in.
+  const PegInRing on_top = eval(Vector3d(0.0, 0.70, 0.075), Vector3d(0.0, kPi / 2, 0.0));
+  EXPECT_FALSE(on_top.in_ring);
+  EXPECT_TRUE(std::isnan(on_top.hole_offset_m));
+  // Hovering above the ring, upright, its bottom 1 cm above the tube: not in.
+  EXPECT_FALSE(eval(Vector3d(0.0, 0.70, 0.06 + 0.07), Vector3d::Zero()).in_ring);
+  // Leaning on the tube from inside: bottom 3 cm from the centre on the floor, tilted 40 deg
+  // outwards: its lower part is in the hole.
+  const double tilt = 40.0 * kPi / 180.0;
+  const Vector3d bottom(0.03, 0.70, 0.0);
+  const Vector3d axis(std::sin(tilt), 0.0, std::cos(tilt));
+  EXPECT_TRUE(eval(bottom + 0.06 * axis, Vector3d(0.0, tilt, 0.0)).in_ring);
+  EXPECT_THROW(eval(Vector3d(0.0, 0.70, std::nan("")), Vector3d::Zero()), InputError);
+}
+
+TEST(PegInRing, RingTopCentreIsTheGoal) {
+  RingSpec ring;  // r 0.03
+  ring.X_WRing = MakePose(Vector3d(0.0, 0.70, 0.03), Vector3d(0.0, 0.0, 0.0));
+  EXPECT_LT((RingTopCentre(ring, kGravity) - Vector3d(0.0, 0.70, 0.06)).norm(), 1e-15);
+  // Upside down (axis along gravity): still the top, against gravity.
+  ring.X_WRing = MakePose(Vector3d(0.0, 0.70, 0.03), Vector3d(kPi, 0.0, 0.0));
+  EXPECT_LT((RingTopCentre(ring, kGravity) - Vector3d(0.0, 0.70, 0.06)).norm(), 1e-15);
+  Scene scene;
+  scene.ring = ring;
+  scene.peg.length_m = 0.25;
+  scene.peg.X_WCylinder = MakePose(Vector3d(0.0, 0.76, 0.125), Vector3d(0.0, 0.0, 0.0));
+  EXPECT_LT((ThrowGoal(scene) - Vector3d(0.0, 0.76, 0.25)).norm(), 1e-15);  // ring_over_peg: peg top
+  scene.game = Game::kPegIntoRing;
+  EXPECT_LT((ThrowGoal(scene) - Vector3d(0.0, 0.70, 0.06)).norm(), 1e-15);
 }
 
 }  // namespace

@@ -319,6 +319,37 @@ TEST(SceneLoaderErrorTest, UnknownAndDuplicateKeys) {
   ExpectError(WithLine(6, "  [1, 2]: 0.001"), 6, {"ring keys must be plain names, got a list"});
 }
 
+TEST(SceneLoaderTest, GameKey) {
+  EXPECT_EQ(Parse(kMinimal).scene.game, Game::kRingOverPeg);  // the default
+  EXPECT_EQ(Parse("game: ring_over_peg\n" + kMinimal).scene.game, Game::kRingOverPeg);
+  // The inverted game: the peg has a mass, the ring none (it lies static).
+  std::string inverted = "game: peg_into_ring\n" + WithLine(6, "");
+  inverted.insert(inverted.find("  length: 0.25\n") + 15, "  mass: 0.02\n");
+  const LoadedScene loaded = Parse(inverted);
+  EXPECT_EQ(loaded.scene.game, Game::kPegIntoRing);
+  EXPECT_EQ(loaded.scene.peg.mass_kg, 0.02);
+  EXPECT_STREQ(GameName(loaded.scene.game), "peg_into_ring");
+  EXPECT_STREQ(ThrownObjectName(loaded.scene.game), "peg");
+  EXPECT_STREQ(TargetObjectName(loaded.scene.game), "ring");
+  // The shipped inverted scene.
+  const LoadedScene shipped = LoadSceneFile(kScenesDir / "inverted_toss.yaml");
+  EXPECT_EQ(shipped.scene.game, Game::kPegIntoRing);
+  EXPECT_GT(shipped.scene.peg.mass_kg, 0.0);
+}
+
+TEST(SceneLoaderErrorTest, GameKey) {
+  ExpectError("game: ring_into_peg\n" + kMinimal, 1, {"game must be one of ring_over_peg, peg_into_ring, got \"ring_into_peg\""});
+  ExpectError("game: [peg_into_ring]\n" + kMinimal, 1, {"game must be one of", "got a list"});
+  // peg_into_ring: the peg needs a mass (reported at the peg map), the ring must not have one.
+  ExpectError("game: peg_into_ring\n" + WithLine(6, ""), 13, {"peg.mass is required but missing from peg (game peg_into_ring"});
+  ExpectError("game: peg_into_ring\n" + kMinimal, 7, {"ring.mass is not used in game peg_into_ring"});
+  // ring_over_peg: the peg is static.
+  ExpectError(WithLine(15, "  length: 0.25\n  mass: 0.02"), 16, {"peg.mass is only for game peg_into_ring"});
+  std::string negative = "game: peg_into_ring\n" + WithLine(6, "");
+  negative.insert(negative.find("  length: 0.25\n") + 15, "  mass: -1\n");
+  ExpectError(negative, 16, {"peg.mass must be > 0, got -1"});
+}
+
 TEST(SceneLoaderErrorTest, MissingKeys) {
   ExpectError(WithLine(2, "  gripper_force_limit: 40"), 1, {"robot.urdf is required but missing from robot"});
   ExpectError(WithLine(6, ""), 3, {"ring.mass is required but missing from ring"});

@@ -136,5 +136,35 @@ TEST_F(TossPlanTest, RealGraspLandsOverThePeg) {
   EXPECT_TRUE(r.over_peg.over_peg) << r.over_peg.reason;
 }
 
+// The inverted game (scenes/inverted_toss.yaml): the same planner holds the peg across its side
+// and aims its centre of mass at the ring-top centre; the ideal grasp lands within 1 cm and in
+// the ring, the real grasp in the ring, cleanly released.
+TEST(InvertedTossTest, PegLandsInTheRing) {
+  const LoadedScene loaded = LoadSceneFile(RINGTOSS_SOURCE_DIR "/scenes/inverted_toss.yaml");
+  TossPlanOptions options;
+  options.time_step_s = loaded.scene.time_step_s;
+  const TossPlan plan = PlanToss(loaded.scene, loaded.robot, InitialQ(loaded), options);
+  EXPECT_LT((plan.p_goal_W - RingTopCentre(loaded.scene.ring, loaded.scene.gravity_W)).norm(), 1e-12);
+  EXPECT_LT(plan.predicted.landing_error_m, 1e-4);
+  // Released upright (the peg's axis, H's z, vertical) and level.
+  EXPECT_NEAR(std::abs(plan.throw_plan.X_WHeld_release.linear().col(2).z()), 1.0, 1e-6);
+  EXPECT_NEAR(plan.throw_plan.v_release_W.z(), 0.0, 1e-9);
+  EXPECT_FALSE(plan.limit_violation.has_value());
+  for (const bool ideal : {true, false}) {
+    PhysicsWorld world(loaded.scene, loaded.robot, InitialQ(loaded), PhysicsSettings{});
+    ExecutionOptions o;
+    o.ideal_grasp = ideal;
+    const ExecutionReport r = ExecuteTossPlan(world, loaded.scene, loaded.robot, plan, o);
+    SCOPED_TRACE(ideal ? "ideal grasp" : "real grasp");
+    EXPECT_EQ(world.thrown_body(), SceneBody::kPeg);
+    EXPECT_TRUE(r.released);
+    EXPECT_FALSE(r.dropped_early);
+    EXPECT_FALSE(r.robot_touched_after_release) << r.robot_touch_link;
+    EXPECT_LT(r.landing_error_m, ideal ? 0.01 : 0.05);
+    EXPECT_TRUE(r.on_target()) << r.target_reason();
+    EXPECT_TRUE(r.in_ring.in_ring);
+  }
+}
+
 }  // namespace
 }  // namespace ringtoss

@@ -1,0 +1,20 @@
+# expect: peg.mass is only for game peg_into_ring
+# One mistake: a peg mass in the default game (ring_over_peg), where the peg is static.
+robot:
+  urdf: ../../../scenes/models/iiwa14_wsg50.urdf
+ring:
+  major_radius: 0.10
+  minor_radius: 0.03
+  mass: 0.001
+  pose:
+    xyz: [0.6, 0, 0.43]
+platform:
+  size: [0.3, 0.08, 0.4]
+  pose:
+    xyz: [0.6, 0, 0.2]
+peg:
+  radius: 0.02
+  length: 0.25
+  mass: 0.02
+  pose:
+    xyz: [0, 0.70, 0.125]
