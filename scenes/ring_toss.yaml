@@ -6,6 +6,9 @@
 # Only the *_deg keys take degrees. Unknown keys, duplicate keys, wrong types, NaN/.inf and
 # out-of-range values are errors ("FILE:LINE: KEYPATH message"). (req) = required.
 #
+#   game:                    ring_over_peg | peg_into_ring              default: ring_over_peg
+#                            (peg_into_ring: the peg is thrown into the static ring;
+#                            then peg.mass is required and ring.mass not allowed)
 #   robot: (req)
 #     urdf: (req)            robot description, path relative to this file
 #     base:                  pose of the URDF root link in W            default: identity
@@ -18,7 +21,7 @@
 #   ring: (req)              a torus; frame at its centre, z along its axis
 #     major_radius: (req)    m, > 0: ring axis to tube centre
 #     minor_radius: (req)    m, > 0, < major_radius: tube radius
-#     mass: (req)            kg, > 0
+#     mass: (req)            kg, > 0 (ring_over_peg only)
 #     friction:              sliding coefficient, >= 0                  default: 1
 #     spinning_friction:     m, >= 0 (torsional, Bullet's convention)   default: 0
 #     rolling_friction:      m, >= 0                                    default: 0
@@ -28,9 +31,10 @@
 #     size: (req)            [x, y, z] m, each > 0 (full extents)
 #     friction:              >= 0                                       default: 1
 #     pose: (req)
-#   peg: (req)               a static cylinder; frame at its centre, z along its axis
+#   peg: (req)               a cylinder (static unless thrown); frame at its centre, z along its axis
 #     radius: (req)          m, > 0
 #     length: (req)          m, > 0
+#     mass:                  kg, > 0 (peg_into_ring only, and required there)
 #     friction:              >= 0                                       default: 1
 #     pose: (req)
 #   ground:                  the plane z = height
