@@ -32,7 +32,9 @@
 namespace ringtoss {
 
 struct GraspOptions {
-  double pregrasp_distance_m = 0.08;  // the pads back off along the fingers, away from the tube
+  // The pads back off this far along the fingers, away from the ring's tube (the peg: straight up,
+  // the open pads straddling it on the way down).
+  double pregrasp_distance_m = 0.08;
   double lift_height_m = 0.10;        // straight up after closing
   // Horizontal clearance between a pad's reach (a circle of half the pad's length around the pinch
   // point) and the platform's top face.
