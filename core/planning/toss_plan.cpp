@@ -104,7 +104,7 @@ std::vector<Eigen::VectorXd> StraightLine(const RobotModel& robot, const Scene& 
                                           const Eigen::Isometry3d& X_WFrom, const Eigen::Isometry3d& X_WTo,
                                           const Eigen::VectorXd& q_from, const Eigen::VectorXd& q_to, int pieces,
                                           const KnotBuilder& b) {
-  PoseIkSolver solver(robot, grasp.ring_in_hand, scene.robot.X_WBase);
+  PoseIkSolver solver(robot, grasp.held_in_hand, scene.robot.X_WBase);
   PoseIkOptions ik;
   ik.timeout_ms = 1000.0;
   ik.max_attempts = 40;
@@ -141,8 +141,8 @@ void FollowThrough(const RobotModel& robot, const Scene& scene, const GraspPlan&
                    double backoff_mps2, KnotBuilder& b) {
   const int n = static_cast<int>(arm.size());
   const double h = options.time_step_s;
-  const int link = grasp.ring_in_hand.link;
-  const Eigen::Vector3d p_LH = grasp.ring_in_hand.X_LF.translation();
+  const int link = grasp.held_in_hand.link;
+  const Eigen::Vector3d p_LH = grasp.held_in_hand.X_LF.translation();
   Eigen::VectorXd q = throw_plan.q_release;
   Eigen::VectorXd qd = throw_plan.qd_release;
   Eigen::Vector3d back_W = -throw_plan.v_release_W;
@@ -224,7 +224,20 @@ double TorusDistance(const Eigen::Vector3d& p_R, double R, double r) {
   return std::hypot(rho - R, p_R.z()) - r;
 }
 
-// The smallest distance between the flying ring (the release state's discrete flight, spinning
+// Signed distance from p to a solid cylinder (its frame: centre at the origin, axis z), m.
+double CylinderDistance(const Eigen::Vector3d& p_C, double radius_m, double length_m) {
+  const double dr = std::hypot(p_C.x(), p_C.y()) - radius_m;
+  const double dz = std::abs(p_C.z()) - 0.5 * length_m;
+  return std::hypot(std::max(dr, 0.0), std::max(dz, 0.0)) + std::min(std::max(dr, dz), 0.0);
+}
+
+// Distance from p (in the held frame) to the thrown body: the ring's torus or the peg's cylinder.
+double HeldBodyDistance(const Scene& scene, const Eigen::Vector3d& p_H) {
+  if (scene.game == Game::kPegIntoRing) return CylinderDistance(p_H, scene.peg.radius_m, scene.peg.length_m);
+  return TorusDistance(p_H, scene.ring.major_radius_m, scene.ring.minor_radius_m);
+}
+
+// The smallest distance between the flying body (the release state's discrete flight, spinning
 // as released) and the hand and fingers (their boxes, sampled at corners, edge and face centres),
 // from kClearanceStart_s to kClearanceWindow_s after the release, with the fingers opening at the world's open speed
 // from the tube. The follow-through's knots are `knots` (absolute times; the release at t_release).
@@ -266,13 +279,12 @@ double FollowThroughClearance(const RobotModel& robot, const Scene& scene, const
       }
     }
   }
-  const double R = scene.ring.major_radius_m, r = scene.ring.minor_radius_m;
   const JointLimits& finger_limits = robot.joints()[robot.movable_joints()[finger_q.front()]].limits;
   // Finger q with the pads on the tube: the gap is 2 q + (closed gap).
-  const double q_on_tube = 0.5 * (grasp.ring_width_m - grasp.closed_width_m);
+  const double q_on_tube = 0.5 * (grasp.held_width_m - grasp.closed_width_m);
   Eigen::VectorXd q = throw_plan.q_release;
   double clearance_m = std::numeric_limits<double>::infinity();
-  const Eigen::Vector3d p0 = throw_plan.X_WRing_release.translation();
+  const Eigen::Vector3d p0 = throw_plan.X_WHeld_release.translation();
   for (double t = kClearanceStart_s; t <= kClearanceWindow_s + 1e-12; t += options.time_step_s) {
     const JointSample s = traj.Sample(std::min(t_release_s + t, traj.end_time_s()));
     for (size_t i = 0; i < arm.size(); ++i) q(arm[i]) = s.q(i);
@@ -280,13 +292,13 @@ double FollowThroughClearance(const RobotModel& robot, const Scene& scene, const
     for (int k : finger_q) q(k) = q_finger;
     const std::vector<Eigen::Isometry3d> X_WL = ComputeLinkPoses(robot, q, scene.robot.X_WBase);
     const int step = static_cast<int>(std::round(t / options.time_step_s));
-    Eigen::Isometry3d X_WRing = throw_plan.X_WRing_release;
+    Eigen::Isometry3d X_WRing = throw_plan.X_WHeld_release;
     X_WRing.translation() = DiscreteFlightPosition(p0, throw_plan.v_release_W, scene.gravity_W, options.time_step_s, step);
     const double w = throw_plan.w_release_W.norm();
     if (w > 0) X_WRing.linear() = Eigen::AngleAxisd(w * t, throw_plan.w_release_W / w).toRotationMatrix() * X_WRing.linear();
     const Eigen::Isometry3d X_RingW = X_WRing.inverse();
     for (const auto& [link, p_L] : points_L) {
-      clearance_m = std::min(clearance_m, TorusDistance(X_RingW * (X_WL[link] * p_L), R, r));
+      clearance_m = std::min(clearance_m, HeldBodyDistance(scene, X_RingW * (X_WL[link] * p_L)));
     }
   }
   return clearance_m;
@@ -308,10 +320,10 @@ ThrowContext MakeThrowContext(const Scene& scene, const RobotModel& robot, const
   ThrowContext c;
   c.robot = &robot;
   c.scene = &scene;
-  c.ring_in_hand = grasp.ring_in_hand;
+  c.held_in_hand = grasp.held_in_hand;
   c.q_seed = grasp.q_lift;
   c.arm_q_indices = ArmQIndices(robot);
-  c.p_goal_W = PegTopCentre(scene.peg);
+  c.p_goal_W = ThrowGoal(scene);
   c.time_step_s = time_step_s;
   c.grasp_style = grasp_style;
   return c;
@@ -341,7 +353,7 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
   if (plan.joint_names != throw_plan.joint_names) {
     throw InputError("the throw plan commands other joints than the arm's");
   }
-  plan.p_goal_W = PegTopCentre(scene.peg);
+  plan.p_goal_W = ThrowGoal(scene);
   KnotBuilder b(robot, plan.arm_q_indices);
   auto segment = [&](const std::string& phase) { plan.segments.push_back({phase, b.now_s(), b.now_s()}); };
   auto close_segment = [&] { plan.segments.back().end_time_s = b.now_s(); };
@@ -371,7 +383,7 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
   segment("close");
   b.knots().back().phase = "close";
   b.knots().back().gripper_width_m = grasp.closed_width_m;
-  const double close_s = 0.5 * (grasp.open_width_m - grasp.ring_width_m) / options.gripper_speed_mps + options.close_settle_s;
+  const double close_s = 0.5 * (grasp.open_width_m - grasp.held_width_m) / options.gripper_speed_mps + options.close_settle_s;
   b.Rest(b.now_s() + close_s, b.Arm(grasp.q_grasp));
   close_segment();
 
@@ -480,8 +492,8 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
     throw PlanError("the plan breaks a limit: " + DescribeLimitViolation(*plan.limit_violation, robot) +
                     " (plan with --ignore-limits to keep it anyway)");
   }
-  plan.predicted = PredictLanding(throw_plan.X_WRing_release.translation(), throw_plan.v_release_W, scene.gravity_W,
-                                  options.time_step_s, scene.peg);
+  plan.predicted = PredictLanding(throw_plan.X_WHeld_release.translation(), throw_plan.v_release_W, scene.gravity_W,
+                                  options.time_step_s, plan.p_goal_W);
   return plan;
 }
 

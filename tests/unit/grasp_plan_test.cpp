@@ -45,7 +45,7 @@ TEST(GraspPlanTest, PinchesTheTubeBesideThePlatformAndIkPutsThePadsThere) {
   // Lift: straight up.
   EXPECT_LT((g.X_WHeld_lift.translation() - g.X_WHeld_grasp.translation() -
              Eigen::Vector3d(0, 0, GraspOptions{}.lift_height_m)).norm(), 1e-12);
-  EXPECT_GT(g.open_width_m, g.ring_width_m);
+  EXPECT_GT(g.open_width_m, g.held_width_m);
 }
 
 TEST(GraspPlanTest, TheDentedRingIsPinchedAtItsNotch) {

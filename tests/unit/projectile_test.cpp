@@ -42,11 +42,7 @@ TEST(ProjectileTest, LevelReleaseTimes) {
   EXPECT_LT(T, LevelReleaseFlightTime(p0, goal, kG));
   // A level release at that T crosses the goal's height at the goal (PredictLanding).
   const Eigen::Vector3d v0 = (goal - p0) / T;
-  CylinderSpec peg;
-  peg.radius_m = 0.02;
-  peg.length_m = 0.25;
-  peg.X_WCylinder.translation() = Eigen::Vector3d(0, 0.7, 0.125);
-  const LandingPrediction landing = PredictLanding(p0, Eigen::Vector3d(v0.x(), v0.y(), 0.0), kG, h, peg);
+  const LandingPrediction landing = PredictLanding(p0, Eigen::Vector3d(v0.x(), v0.y(), 0.0), kG, h, goal);
   ASSERT_TRUE(landing.crossing.has_value());
   EXPECT_LT(landing.landing_error_m, 2e-6);  // the path between steps is straight, not the curve
 }

@@ -56,16 +56,16 @@ TEST_F(TossPlanTest, ThrowEndsAtThePlannedReleaseVelocity) {
     qd(traj.q_indices()[i]) = s.qd(i);
   }
   // Independent of the planner: FK and Jacobian of the held ring frame.
-  const auto J = ComputeGeometricJacobian(loaded_->robot, q, p.grasp.ring_in_hand.link,
-                                          p.grasp.ring_in_hand.X_LF.translation(), loaded_->scene.robot.X_WBase);
+  const auto J = ComputeGeometricJacobian(loaded_->robot, q, p.grasp.held_in_hand.link,
+                                          p.grasp.held_in_hand.X_LF.translation(), loaded_->scene.robot.X_WBase);
   const Eigen::Vector3d v_W = (J * qd).head<3>();
   EXPECT_LT((v_W - t.v_release_W).norm(), 1e-9);
-  const Eigen::Isometry3d X_WRing = ComputeLinkPose(loaded_->robot, q, p.grasp.ring_in_hand.link,
-                                                    loaded_->scene.robot.X_WBase) * p.grasp.ring_in_hand.X_LF;
-  EXPECT_LT((X_WRing.translation() - t.X_WRing_release.translation()).norm(), 1e-9);
+  const Eigen::Isometry3d X_WRing = ComputeLinkPose(loaded_->robot, q, p.grasp.held_in_hand.link,
+                                                    loaded_->scene.robot.X_WBase) * p.grasp.held_in_hand.X_LF;
+  EXPECT_LT((X_WRing.translation() - t.X_WHeld_release.translation()).norm(), 1e-9);
   // Level release, ring flat.
   EXPECT_NEAR(t.v_release_W.z(), 0.0, 1e-9);
-  EXPECT_NEAR(std::abs(t.X_WRing_release.linear().col(2).z()), 1.0, 1e-6);
+  EXPECT_NEAR(std::abs(t.X_WHeld_release.linear().col(2).z()), 1.0, 1e-6);
 }
 
 TEST_F(TossPlanTest, ConstantAccelerationMatchesTheConstantVelocityDerivation) {
@@ -139,6 +139,36 @@ TEST_F(TossPlanTest, RealGraspLandsOverThePeg) {
   EXPECT_FALSE(r.robot_touched_after_release) << r.robot_touch_link << " at " << r.robot_touch_time_s;
   EXPECT_LT(r.max_slip_m, 0.005);
   EXPECT_TRUE(r.over_peg.over_peg) << r.over_peg.reason;
+}
+
+// The inverted game (scenes/inverted_toss.yaml): the same planner holds the peg across its side
+// and aims its centre of mass at the ring-top centre; the ideal grasp lands within 1 cm and in
+// the ring, the real grasp in the ring, cleanly released.
+TEST(InvertedTossTest, PegLandsInTheRing) {
+  const LoadedScene loaded = LoadSceneFile(RINGTOSS_SOURCE_DIR "/scenes/inverted_toss.yaml");
+  TossPlanOptions options;
+  options.time_step_s = loaded.scene.time_step_s;
+  const TossPlan plan = PlanToss(loaded.scene, loaded.robot, InitialQ(loaded), options);
+  EXPECT_LT((plan.p_goal_W - RingTopCentre(loaded.scene.ring, loaded.scene.gravity_W)).norm(), 1e-12);
+  EXPECT_LT(plan.predicted.landing_error_m, 1e-4);
+  // Released upright (the peg's axis, H's z, vertical) and level.
+  EXPECT_NEAR(std::abs(plan.throw_plan.X_WHeld_release.linear().col(2).z()), 1.0, 1e-6);
+  EXPECT_NEAR(plan.throw_plan.v_release_W.z(), 0.0, 1e-9);
+  EXPECT_FALSE(plan.limit_violation.has_value());
+  for (const bool ideal : {true, false}) {
+    PhysicsWorld world(loaded.scene, loaded.robot, InitialQ(loaded), PhysicsSettings{});
+    ExecutionOptions o;
+    o.ideal_grasp = ideal;
+    const ExecutionReport r = ExecuteTossPlan(world, loaded.scene, loaded.robot, plan, o);
+    SCOPED_TRACE(ideal ? "ideal grasp" : "real grasp");
+    EXPECT_EQ(world.thrown_body(), SceneBody::kPeg);
+    EXPECT_TRUE(r.released);
+    EXPECT_FALSE(r.dropped_early);
+    EXPECT_FALSE(r.robot_touched_after_release) << r.robot_touch_link;
+    EXPECT_LT(r.landing_error_m, ideal ? 0.01 : 0.05);
+    EXPECT_TRUE(r.on_target()) << r.target_reason();
+    EXPECT_TRUE(r.in_ring.in_ring);
+  }
 }
 
 }  // namespace
