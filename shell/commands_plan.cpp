@@ -416,13 +416,13 @@ void RegisterPlanCommands(CommandTable& table) {
              .options = PlanOptionSpecs(),
              .summary = "plan the throw for the grasp (planned first if needed) and the whole toss",
              .help = std::string("Plans the throw and puts the whole toss together: pregrasp, grasp, close, lift,\n"
-                                 "pre-throw, settle, throw, release, follow-through. ") +
+                                 "pre-throw, settle, throw, release, follow-through.\n") +
                      kPlanOptionsHelp,
              .handler = PlanThrowCommand});
   table.Add({.name = "plan",
              .options = PlanOptionSpecs(),
              .summary = "plan everything: grasp, throw, release and follow-through",
-             .help = std::string("'plan grasp' then 'plan throw'. ") + kPlanOptionsHelp,
+             .help = std::string("'plan grasp' then 'plan throw'.\n") + kPlanOptionsHelp,
              .handler = PlanCommand});
   table.Add({.name = "show plan",
              .summary = "the plan's segments, release state and predicted landing",
@@ -446,7 +446,7 @@ void RegisterPlanCommands(CommandTable& table) {
                return o;
              }(),
              .summary = "plan, execute and report in one",
-             .help = std::string("'plan', then 'execute', then 'report'. ") + kPlanOptionsHelp,
+             .help = std::string("'plan', then 'execute', then 'report'.\n") + kPlanOptionsHelp,
              .handler = TossCommand});
   table.Add({.name = "report",
              .options = {{.name = "--json", .takes_value = false}},
