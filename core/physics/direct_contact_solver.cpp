@@ -2,6 +2,9 @@
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
+#include <cmath>
+#include <algorithm>
+
 
 namespace ringtoss {
 namespace {
@@ -16,7 +19,7 @@ bool DirectContactSolver::DirectApplies() const {
                    m_multiBodySpinningFrictionContactConstraints.size();
   // Spinning friction rows are added below; rolling friction rows are not handled (the robot's
   // contacts have none; Bullet's MLCP handles neither).
-  return m_multiBodyNormalContactConstraints.size() > 0 && rows <= max_direct_rows_ &&
+  return !iterative_only_ && m_multiBodyNormalContactConstraints.size() > 0 && rows <= max_direct_rows_ &&
          m_multiBodyTorsionalFrictionContactConstraints.size() == 0 &&
          m_tmpSolverContactRollingFrictionConstraintPool.size() == 0;
 }
@@ -116,9 +119,41 @@ void DirectContactSolver::createMLCPFast(const btContactSolverInfo& info) {
     friction_of_[rigid + j] = normal < 0 ? -1 : normal + rigid;
     fill(rigid + j, *m_multiBodyAllConstraintPtrArray[j], false);  // Bullet has no split impulse for multibodies
   }
-  a_.resize(n, n);
+  // Solve order: every row that bounds others (normals, joints) before every friction row. The
+  // Dantzig pivoting fixes the friction bounds from the impulses it has when it reaches the first
+  // friction row; in Bullet's order the rigid friction rows come before the multibody normals, so
+  // the pads' friction was bounded by normals not yet solved (friction on a contact that ended up
+  // with no normal impulse, and missing friction on one that had).
+  order_.resize(0);
   for (int i = 0; i < n; ++i) {
-    for (int j = 0; j <= i; ++j) {
+    if (friction_of_[i] < 0) order_.push_back(i);
+  }
+  for (int i = 0; i < n; ++i) {
+    if (friction_of_[i] >= 0) order_.push_back(i);
+  }
+  position_.resize(n);
+  for (int k = 0; k < n; ++k) position_[order_[k]] = k;
+  auto permute = [&](btVectorXu& v) {
+    scratch_.resize(n);
+    for (int k = 0; k < n; ++k) scratch_[k] = v[order_[k]];
+    for (int k = 0; k < n; ++k) v[k] = scratch_[k];
+  };
+  permute(b_);
+  permute(b_split_);
+  permute(lo_);
+  permute(hi_);
+  permute(x_);
+  permute(x_split_);
+  permuted_friction_of_.resize(n);
+  for (int k = 0; k < n; ++k) {
+    const int normal = friction_of_[order_[k]];
+    permuted_friction_of_[k] = normal < 0 ? -1 : position_[normal];
+  }
+  a_.resize(n, n);
+  for (int pi = 0; pi < n; ++pi) {
+    const int i = order_[pi];
+    for (int pj = 0; pj <= pi; ++pj) {
+      const int j = order_[pj];
       btScalar sum = 0;
       for (int s = 0; s < 2; ++s) {
         for (int t = 0; t < 2; ++t) sum += Coupling(sides_[2 * i + s], sides_[2 * j + t]);
@@ -129,20 +164,62 @@ void DirectContactSolver::createMLCPFast(const btContactSolverInfo& info) {
       // pivoting; a relative 1e-6 on their diagonal shares the torque between them and leaves a
       // twist rate of ~1e-6 of the unresisted one.
       if (i == j && i >= n - spinning_rows) sum *= 1 + kSpinningRegularization;
-      a_.setElem(i, j, sum);
-      a_.setElem(j, i, sum);
+      a_.setElem(pi, pj, sum);
+      a_.setElem(pj, pi, sum);
     }
   }
+}
+
+// Whether x is a usable solution: finite, below Bullet's own acceptance bound (its Dantzig wrapper
+// tests the input x, not the result, in 3.24), and solving the rows that are not friction
+// (A x = b + w with x = lo, w >= 0 | x = hi, w <= 0 | lo < x < hi, w = 0). Friction rows are
+// left out: the pivoting fixes their bounds from the normals' impulses when it reaches the first
+// friction row, so they only approximate |f| <= mu·f_n by design. A step that fails is handed to
+// Gauss-Seidel.
+bool DirectContactSolver::SolutionIsSound(const btVectorXu& b, const btVectorXu& x) const {
+  constexpr btScalar kMaxImpulse = 1000;       // N·s or N·m·s per step, as btDantzigSolver intends
+  constexpr btScalar kRelativeResidual = 1e-6;  // of the largest velocity error on the rows
+  const int n = b.rows();
+  btScalar worst_m_per_s = 0, b_max = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(x[i]) || std::abs(x[i]) >= kMaxImpulse) return false;
+    b_max = std::max(b_max, std::abs(b[i]));
+  }
+  for (int i = 0; i < n && permuted_friction_of_[i] < 0; ++i) {  // non-friction rows come first
+    btScalar w = -b[i];
+    for (int j = 0; j < n; ++j) w += a_(i, j) * x[j];
+    const btScalar slack = 1e-9 * (1 + std::abs(lo_[i]) + std::abs(hi_[i]));
+    btScalar violation = 0;
+    if (x[i] < lo_[i] - slack || x[i] > hi_[i] + slack) {
+      return false;
+    } else if (x[i] <= lo_[i] + slack) {
+      violation = std::max<btScalar>(0, -w);
+    } else if (x[i] >= hi_[i] - slack) {
+      violation = std::max<btScalar>(0, w);
+    } else {
+      violation = std::abs(w);
+    }
+    worst_m_per_s = std::max(worst_m_per_s, violation);
+  }
+  return worst_m_per_s <= kRelativeResidual * (1 + b_max);
 }
 
 bool DirectContactSolver::solveMLCP(const btContactSolverInfo& info) {
   setNumFallbacks(0);
   const int rigid = m_allConstraintPtrArray.size();
   const int multi = m_multiBodyAllConstraintPtrArray.size();
-  bool solved = direct_ && dantzig_.solveMLCP(a_, b_, x_, lo_, hi_, friction_of_, info.m_numIterations);
+  bool solved = direct_ && dantzig_.solveMLCP(a_, b_, x_, lo_, hi_, permuted_friction_of_, info.m_numIterations);
+  if (solved && !SolutionIsSound(b_, x_)) {
+    solved = false;
+    ++rejected_solves_;
+  }
   bool split = false;
   for (int i = 0; solved && info.m_splitImpulse && i < rigid; ++i) split = split || b_split_[i] != 0;
-  if (split) solved = dantzig_.solveMLCP(a_, b_split_, x_split_, lo_, hi_, friction_of_, info.m_numIterations);
+  if (split) solved = dantzig_.solveMLCP(a_, b_split_, x_split_, lo_, hi_, permuted_friction_of_, info.m_numIterations);
+  if (solved && split && !SolutionIsSound(b_split_, x_split_)) {
+    solved = false;
+    ++rejected_solves_;
+  }
   if (!solved) {
     // Returning false makes Bullet run its Gauss-Seidel iterations on the same rows.
     if (rigid + multi > 0) ++iterative_solves_;
@@ -153,10 +230,10 @@ bool DirectContactSolver::solveMLCP(const btContactSolverInfo& info) {
   m_xSplit.resize(rigid);
   m_multiBodyX.resize(multi);
   for (int i = 0; i < rigid; ++i) {
-    m_x[i] = x_[i];
-    m_xSplit[i] = split ? x_split_[i] : m_allConstraintPtrArray[i]->m_appliedPushImpulse;
+    m_x[i] = x_[position_[i]];
+    m_xSplit[i] = split ? x_split_[position_[i]] : m_allConstraintPtrArray[i]->m_appliedPushImpulse;
   }
-  for (int j = 0; j < multi; ++j) m_multiBodyX[j] = x_[rigid + j];
+  for (int j = 0; j < multi; ++j) m_multiBodyX[j] = x_[position_[rigid + j]];
   return true;
 }
 

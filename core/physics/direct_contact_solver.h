@@ -27,9 +27,16 @@ class DirectContactSolver : public btMultiBodyMLCPConstraintSolver {
  public:
   explicit DirectContactSolver(int max_direct_rows);
 
+  // While set, every island goes to Gauss-Seidel. For the ideal grasp: the weld and the pads'
+  // contacts with the welded body are redundant rows (a singular matrix), on which the pivoting
+  // returns huge opposing impulses that blew the arm up (dented ring, joint 5 past 50 rad/s).
+  void set_iterative_only(bool iterative_only) { iterative_only_ = iterative_only; }
+
   // Steps solved directly / by Gauss-Seidel so far (islands with constraint rows).
   long long direct_solves() const { return direct_solves_; }
   long long iterative_solves() const { return iterative_solves_; }
+  // Direct solutions rejected by the complementarity check (then solved by Gauss-Seidel).
+  long long rejected_solves() const { return rejected_solves_; }
 
  protected:
   void createMLCPFast(const btContactSolverInfo& info) override;
@@ -51,16 +58,22 @@ class DirectContactSolver : public btMultiBodyMLCPConstraintSolver {
   void AddRigidRow(const btSolverConstraint& c);
   void AddMultibodyRow(const btMultiBodySolverConstraint& c);
   btScalar Coupling(const Side& a, const Side& b) const;
+  bool SolutionIsSound(const btVectorXu& b, const btVectorXu& x) const;
 
   btDantzigSolver dantzig_;
   int max_direct_rows_;
   bool direct_ = false;
+  bool iterative_only_ = false;
   long long direct_solves_ = 0;
   long long iterative_solves_ = 0;
-  btAlignedObjectArray<Side> sides_;  // two per row: rigid rows first, then multibody rows
+  long long rejected_solves_ = 0;
+  btAlignedObjectArray<Side> sides_;  // two per row in Bullet's order: rigid rows, then multibody rows
   btMatrixXu a_;
   btVectorXu b_, b_split_, x_, x_split_, lo_, hi_;
   btAlignedObjectArray<int> friction_of_;  // the normal row bounding each friction row, or -1
+  // The matrix and vectors above are in solve order: row k is Bullet's row order_[k].
+  btAlignedObjectArray<int> order_, position_, permuted_friction_of_;
+  btAlignedObjectArray<btScalar> scratch_;
 };
 
 }  // namespace ringtoss

@@ -171,6 +171,7 @@ struct PhysicsWorld::Impl {
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   btDbvtBroadphase broadphase;
   std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  DirectContactSolver* direct_solver = nullptr;  // solver, when it is the direct one
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
 
   std::unique_ptr<RobotMultibody> robot;
@@ -263,7 +264,9 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const RobotModel& robot, const Ei
   // Up to 64 rows the direct solve costs less than Gauss-Seidel's iterations on this grasp.
   constexpr int kMaxDirectRows = 64;
   if (settings.direct_contact_solver) {
-    s.solver = std::make_unique<DirectContactSolver>(kMaxDirectRows);
+    auto direct = std::make_unique<DirectContactSolver>(kMaxDirectRows);
+    s.direct_solver = direct.get();
+    s.solver = std::move(direct);
   } else {
     s.solver = std::make_unique<btMultiBodyConstraintSolver>();
   }
@@ -512,6 +515,7 @@ void PhysicsWorld::WeldThrownToLink(int link) {
       ToBt(Eigen::Matrix3d(X_BC.linear())), btMatrix3x3::getIdentity());
   s.weld->setMaxAppliedImpulse(1e6);
   s.world->addMultiBodyConstraint(s.weld.get());
+  if (s.direct_solver) s.direct_solver->set_iterative_only(true);
 }
 
 void PhysicsWorld::ReleaseThrownWeld() {
@@ -519,6 +523,7 @@ void PhysicsWorld::ReleaseThrownWeld() {
   if (!s.weld) return;
   s.world->removeMultiBodyConstraint(s.weld.get());
   s.weld.reset();
+  if (s.direct_solver) s.direct_solver->set_iterative_only(false);
 }
 
 bool PhysicsWorld::thrown_welded() const { return impl_->weld != nullptr; }
