@@ -331,9 +331,9 @@ void RegisterPhysicsCommands(CommandTable& table) {
              .summary = "solve robot contacts with a direct solver and pad torsional friction (rebuilds the world)",
              .help = "on: islands where the robot touches something are solved exactly by a pivoting solver,\n"
                      "    and the finger pads get the torsional friction of their contact line: the held\n"
-                     "    ring neither sinks into the pads nor pivots; about 3x faster while holding.\n"
-                     "    Experimental: the dented scene's toss blows up with it (joint 5, 15.8 s in).\n"
-                     "off: projected Gauss-Seidel everywhere (the default).",
+                     "    ring neither sinks into the pads nor pivots; about 3x faster while holding\n"
+                     "    (the default; Gauss-Seidel still solves a welded ideal grasp).\n"
+                     "off: projected Gauss-Seidel everywhere.",
              .handler = SetSolverDirect});
   table.Add({.name = "set control",
              .args = {{.name = "MODE", .kind = ArgKind::kChoice, .choices = {"torque", "motors"}}},

@@ -204,18 +204,53 @@ bool DirectContactSolver::SolutionIsSound(const btVectorXu& b, const btVectorXu&
   return worst_m_per_s <= kRelativeResidual * (1 + b_max);
 }
 
+// The pivoting bounds each friction row by its normal's impulse at the moment it reaches the
+// first friction row; normals that change later leave friction where there is no normal force
+// (measured: pads' friction rows with zero normal in most held steps), which glued the released
+// peg of the inverted game to an opening finger for 0.17 s. So while some friction row is off its
+// bound, solve again with the bounds fixed from the last normals, and clamp what remains.
+bool DirectContactSolver::SolveWithFrictionBounds(const btVectorXu& b, btVectorXu& x, int iterations) {
+  constexpr int kBoundPasses = 3;
+  if (!dantzig_.solveMLCP(a_, b, x, lo_, hi_, permuted_friction_of_, iterations)) return false;
+  const int n = b.rows();
+  box_lo_.resize(n);
+  box_hi_.resize(n);
+  no_friction_.resize(n);
+  auto off_bounds = [&]() {
+    bool off = false;
+    for (int i = 0; i < n; ++i) {
+      const int normal = permuted_friction_of_[i];
+      box_lo_[i] = lo_[i];
+      box_hi_[i] = hi_[i];
+      no_friction_[i] = -1;
+      if (normal < 0) continue;
+      box_hi_[i] = std::abs(hi_[i] * x[normal]);
+      box_lo_[i] = -box_hi_[i];
+      off = off || std::abs(x[i]) > box_hi_[i] * (1 + 1e-9) + 1e-12;
+    }
+    return off;
+  };
+  for (int pass = 0; pass < kBoundPasses && off_bounds(); ++pass) {
+    if (!dantzig_.solveMLCP(a_, b, x, box_lo_, box_hi_, no_friction_, iterations)) return false;
+  }
+  if (off_bounds()) {
+    for (int i = 0; i < n; ++i) x[i] = std::clamp(x[i], box_lo_[i], box_hi_[i]);
+  }
+  return true;
+}
+
 bool DirectContactSolver::solveMLCP(const btContactSolverInfo& info) {
   setNumFallbacks(0);
   const int rigid = m_allConstraintPtrArray.size();
   const int multi = m_multiBodyAllConstraintPtrArray.size();
-  bool solved = direct_ && dantzig_.solveMLCP(a_, b_, x_, lo_, hi_, permuted_friction_of_, info.m_numIterations);
+  bool solved = direct_ && SolveWithFrictionBounds(b_, x_, info.m_numIterations);
   if (solved && !SolutionIsSound(b_, x_)) {
     solved = false;
     ++rejected_solves_;
   }
   bool split = false;
   for (int i = 0; solved && info.m_splitImpulse && i < rigid; ++i) split = split || b_split_[i] != 0;
-  if (split) solved = dantzig_.solveMLCP(a_, b_split_, x_split_, lo_, hi_, permuted_friction_of_, info.m_numIterations);
+  if (split) solved = SolveWithFrictionBounds(b_split_, x_split_, info.m_numIterations);
   if (solved && split && !SolutionIsSound(b_split_, x_split_)) {
     solved = false;
     ++rejected_solves_;

@@ -58,6 +58,7 @@ class DirectContactSolver : public btMultiBodyMLCPConstraintSolver {
   void AddRigidRow(const btSolverConstraint& c);
   void AddMultibodyRow(const btMultiBodySolverConstraint& c);
   btScalar Coupling(const Side& a, const Side& b) const;
+  bool SolveWithFrictionBounds(const btVectorXu& b, btVectorXu& x, int iterations);
   bool SolutionIsSound(const btVectorXu& b, const btVectorXu& x) const;
 
   btDantzigSolver dantzig_;
@@ -74,6 +75,8 @@ class DirectContactSolver : public btMultiBodyMLCPConstraintSolver {
   // The matrix and vectors above are in solve order: row k is Bullet's row order_[k].
   btAlignedObjectArray<int> order_, position_, permuted_friction_of_;
   btAlignedObjectArray<btScalar> scratch_;
+  btVectorXu box_lo_, box_hi_;                // friction bounds fixed from a solution's normals
+  btAlignedObjectArray<int> no_friction_;      // all -1: the boxed re-solve
 };
 
 }  // namespace ringtoss

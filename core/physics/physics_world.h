@@ -47,13 +47,14 @@ struct PhysicsSettings {
   // The solver stops early once the residual is below this (Bullet's default 0 runs every iteration).
   double residual_threshold = 1e-7;
   int ring_segments = 16;
-  // Opt-in: solve islands where the robot touches something with a direct (pivoting) solver
+  // Solve islands where the robot touches something with a direct (pivoting) solver
   // (DirectContactSolver), and give the finger pads the torsional friction of their contact line
   // (physics_world.cpp, PadSpinningFriction_m), without which the held ring pivots freely about
   // the pinch (4.3 deg in the bench's follow). Exact for the squeezed ring (no pad sinking, ~3x
-  // faster holding, follow turn 0.06 deg), but off by default: the toss's finger touching the
-  // ring ~0.13 s after release then kicks it harder (ideal-grasp landing error 20 mm, not 8 mm).
-  bool direct_contact_solver = false;
+  // faster holding, follow turn 0.06 deg). Gauss-Seidel still solves the other islands, any
+  // island while a weld holds the thrown body (ideal grasp), and any step whose direct solution
+  // fails its check. Off: Gauss-Seidel everywhere (set solver direct off).
+  bool direct_contact_solver = true;
   ControlMode control = ControlMode::kComputedTorque;
   // Computed torque: natural frequency and damping ratio of the joint error dynamics.
   double control_frequency_rad_s = 60.0;
