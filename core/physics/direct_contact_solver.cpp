@@ -48,6 +48,7 @@ void DirectContactSolver::AddMultibodyRow(const btMultiBodySolverConstraint& c) 
       side.jacobian = &m_data.m_jacobians[index];
       side.delta_velocity = &m_data.m_deltaVelocitiesUnitImpulse[index];
       side.dofs = multibody->getNumDofs() + 6;
+      side.first_dof = multibody->hasFixedBase() ? 6 : 0;
     } else {
       side.solver_body = s == 0 ? c.m_solverBodyIdA : c.m_solverBodyIdB;
       const btSolverBody& body = m_tmpSolverBodyPool[side.solver_body];
@@ -65,7 +66,7 @@ btScalar DirectContactSolver::Coupling(const Side& a, const Side& b) const {
   if (a.multibody || b.multibody) {
     if (a.multibody != b.multibody) return 0;
     btScalar sum = 0;
-    for (int k = 0; k < a.dofs; ++k) sum += a.delta_velocity[k] * b.jacobian[k];
+    for (int k = a.first_dof; k < a.dofs; ++k) sum += a.delta_velocity[k] * b.jacobian[k];
     return sum;
   }
   if (a.solver_body != b.solver_body) return 0;

@@ -49,6 +49,7 @@ class DirectContactSolver : public btMultiBodyMLCPConstraintSolver {
     const btMultiBody* multibody = nullptr;
     const btScalar* jacobian = nullptr;
     const btScalar* delta_velocity = nullptr;
+    int first_dof = 0;  // 6 for a fixed base: its six base entries are zero
     int dofs = 0;
     int solver_body = -1;
     btVector3 linear_jacobian{0, 0, 0}, angular_jacobian{0, 0, 0};
