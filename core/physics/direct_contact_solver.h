@@ -27,9 +27,16 @@ class DirectContactSolver : public btMultiBodyMLCPConstraintSolver {
  public:
   explicit DirectContactSolver(int max_direct_rows);
 
+  // While set, every island goes to Gauss-Seidel. For the ideal grasp: the weld and the pads'
+  // contacts with the welded body are redundant rows (a singular matrix), on which the pivoting
+  // returns huge opposing impulses that blew the arm up (dented ring, joint 5 past 50 rad/s).
+  void set_iterative_only(bool iterative_only) { iterative_only_ = iterative_only; }
+
   // Steps solved directly / by Gauss-Seidel so far (islands with constraint rows).
   long long direct_solves() const { return direct_solves_; }
   long long iterative_solves() const { return iterative_solves_; }
+  // Direct solutions rejected by the complementarity check (then solved by Gauss-Seidel).
+  long long rejected_solves() const { return rejected_solves_; }
 
  protected:
   void createMLCPFast(const btContactSolverInfo& info) override;
@@ -42,6 +49,7 @@ class DirectContactSolver : public btMultiBodyMLCPConstraintSolver {
     const btMultiBody* multibody = nullptr;
     const btScalar* jacobian = nullptr;
     const btScalar* delta_velocity = nullptr;
+    int first_dof = 0;  // 6 for a fixed base: its six base entries are zero
     int dofs = 0;
     int solver_body = -1;
     btVector3 linear_jacobian{0, 0, 0}, angular_jacobian{0, 0, 0};
@@ -51,16 +59,25 @@ class DirectContactSolver : public btMultiBodyMLCPConstraintSolver {
   void AddRigidRow(const btSolverConstraint& c);
   void AddMultibodyRow(const btMultiBodySolverConstraint& c);
   btScalar Coupling(const Side& a, const Side& b) const;
+  bool SolveWithFrictionBounds(const btVectorXu& b, btVectorXu& x, int iterations);
+  bool SolutionIsSound(const btVectorXu& b, const btVectorXu& x) const;
 
   btDantzigSolver dantzig_;
   int max_direct_rows_;
   bool direct_ = false;
+  bool iterative_only_ = false;
   long long direct_solves_ = 0;
   long long iterative_solves_ = 0;
-  btAlignedObjectArray<Side> sides_;  // two per row: rigid rows first, then multibody rows
+  long long rejected_solves_ = 0;
+  btAlignedObjectArray<Side> sides_;  // two per row in Bullet's order: rigid rows, then multibody rows
   btMatrixXu a_;
   btVectorXu b_, b_split_, x_, x_split_, lo_, hi_;
   btAlignedObjectArray<int> friction_of_;  // the normal row bounding each friction row, or -1
+  // The matrix and vectors above are in solve order: row k is Bullet's row order_[k].
+  btAlignedObjectArray<int> order_, position_, permuted_friction_of_;
+  btAlignedObjectArray<btScalar> scratch_;
+  btVectorXu box_lo_, box_hi_;                // friction bounds fixed from a solution's normals
+  btAlignedObjectArray<int> no_friction_;      // all -1: the boxed re-solve
 };
 
 }  // namespace ringtoss
