@@ -47,12 +47,16 @@ void CheckPositionLimits(const RobotModel& robot, const Eigen::VectorXd& q) {
   }
 }
 
-SceneState::SceneState(LoadedScene loaded)
-    : scene_(std::move(loaded.scene)), robot_(std::move(loaded.robot)), q_(robot_.num_positions()) {
-  q_.setZero();
-  for (const auto& [name, position] : scene_.robot.initial_positions) {
-    q_(robot_.joints()[robot_.GetJointIndex(name)].q_index) = position;
+Eigen::VectorXd InitialPositions(const Scene& scene, const RobotModel& robot) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.num_positions());
+  for (const auto& [name, position] : scene.robot.initial_positions) {
+    q(robot.joints()[robot.GetJointIndex(name)].q_index) = position;
   }
+  return q;
+}
+
+SceneState::SceneState(LoadedScene loaded)
+    : scene_(std::move(loaded.scene)), robot_(std::move(loaded.robot)), q_(InitialPositions(scene_, robot_)) {
   CheckPositionLimits(robot_, q_);
 }
 

@@ -43,6 +43,10 @@ class SceneState {
   Eigen::VectorXd q_;
 };
 
+// The scene's initial joint positions (robot.initial_positions; unlisted joints 0), one per
+// movable joint of `robot`. Throws InputError for a joint the robot does not have.
+Eigen::VectorXd InitialPositions(const Scene& scene, const RobotModel& robot);
+
 // Throws LimitError when q(i) lies outside joint i's position limits (tolerance 1e-12).
 void CheckPositionLimits(const RobotModel& robot, const Eigen::VectorXd& q);
 

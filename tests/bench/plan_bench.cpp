@@ -35,6 +35,7 @@
 #include "core/planning/sampled_throw.h"
 #include "core/planning/toss_plan.h"
 #include "core/scene/scene_loader.h"
+#include "core/scene/scene_state.h"
 
 namespace ringtoss {
 namespace {
@@ -56,10 +57,7 @@ struct Fixture {
   TossPlan toss;
 
   Fixture() : loaded(LoadSceneFile(kScenePath)) {
-    q_start = VectorXd::Zero(loaded.robot.num_positions());
-    for (const auto& [name, value] : loaded.scene.robot.initial_positions) {
-      q_start(loaded.robot.joints()[loaded.robot.GetJointIndex(name)].q_index) = value;
-    }
+    q_start = InitialPositions(loaded.scene, loaded.robot);
     options.strategy = ThrowStrategy::kCircular;
     options.time_step_s = loaded.scene.time_step_s;
     grasp = PlanGrasp(loaded.scene, loaded.robot, q_start, options.grasp);

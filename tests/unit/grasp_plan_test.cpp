@@ -7,19 +7,14 @@
 #include "core/physics/grasp_geometry.h"
 #include "core/planning/grasp_plan.h"
 #include "core/scene/scene_loader.h"
+#include "core/scene/scene_state.h"
 
 namespace ringtoss {
 namespace {
 
 const std::string kScenesDir = RINGTOSS_SOURCE_DIR "/scenes/";
 
-Eigen::VectorXd InitialQ(const LoadedScene& loaded) {
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(loaded.robot.num_positions());
-  for (const auto& [name, value] : loaded.scene.robot.initial_positions) {
-    q(loaded.robot.joints()[loaded.robot.GetJointIndex(name)].q_index) = value;
-  }
-  return q;
-}
+Eigen::VectorXd InitialQ(const LoadedScene& loaded) { return InitialPositions(loaded.scene, loaded.robot); }
 
 TEST(GraspPlanTest, PinchesTheTubeBesideThePlatformAndIkPutsThePadsThere) {
   const LoadedScene l = LoadSceneFile(kScenesDir + "ring_toss.yaml");

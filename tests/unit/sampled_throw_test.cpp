@@ -22,6 +22,7 @@
 #include "core/kinematics/kinematics.h"
 #include "core/physics/grasp_geometry.h"
 #include "core/scene/scene_loader.h"
+#include "core/scene/scene_state.h"
 
 namespace ringtoss {
 namespace {
@@ -47,8 +48,7 @@ std::unique_ptr<ThrowSetup> MakeSetup(GraspStyle style = GraspStyle::kPush) {
   ThrowSetup& s = *owner;
   const RobotModel& robot = s.loaded.robot;
   const Scene& scene = s.loaded.scene;
-  VectorXd q = VectorXd::Zero(robot.num_positions());
-  for (const auto& [name, value] : scene.robot.initial_positions) q(robot.joints()[robot.GetJointIndex(name)].q_index) = value;
+  VectorXd q = InitialPositions(scene, robot);
   for (const char* finger : {"wsg_finger_left_joint", "wsg_finger_right_joint"}) {
     q(robot.joints()[robot.GetJointIndex(finger)].q_index) = kFingerOnRing_m;
   }

@@ -13,19 +13,14 @@
 #include "core/planning/toss_plan.h"
 #include "core/execution/toss_execution.h"
 #include "core/scene/scene_loader.h"
+#include "core/scene/scene_state.h"
 
 namespace ringtoss {
 namespace {
 
 const char* const kScenePath = RINGTOSS_SOURCE_DIR "/scenes/ring_toss.yaml";
 
-Eigen::VectorXd InitialQ(const LoadedScene& loaded) {
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(loaded.robot.num_positions());
-  for (const auto& [name, value] : loaded.scene.robot.initial_positions) {
-    q(loaded.robot.joints()[loaded.robot.GetJointIndex(name)].q_index) = value;
-  }
-  return q;
-}
+Eigen::VectorXd InitialQ(const LoadedScene& loaded) { return InitialPositions(loaded.scene, loaded.robot); }
 
 class TossPlanTest : public ::testing::Test {
  protected:
