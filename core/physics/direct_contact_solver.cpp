@@ -24,18 +24,22 @@ bool DirectContactSolver::DirectApplies() const {
          m_tmpSolverContactRollingFrictionConstraintPool.size() == 0;
 }
 
+// Side s (0: A, 1: B) of a row on a rigid body. Both row types name these fields alike.
+template <typename Row>
+DirectContactSolver::Side DirectContactSolver::RigidSide(const Row& c, int s) const {
+  Side side;
+  side.solver_body = s == 0 ? c.m_solverBodyIdA : c.m_solverBodyIdB;
+  const btSolverBody& body = m_tmpSolverBodyPool[side.solver_body];
+  side.linear_jacobian = s == 0 ? c.m_contactNormal1 : c.m_contactNormal2;
+  side.angular_jacobian = s == 0 ? c.m_relpos1CrossNormal : c.m_relpos2CrossNormal;
+  // What a unit impulse on this row does to the body (as Bullet applies it).
+  side.delta_linear = side.linear_jacobian * body.internalGetInvMass();
+  side.delta_angular = s == 0 ? c.m_angularComponentA : c.m_angularComponentB;
+  return side;
+}
+
 void DirectContactSolver::AddRigidRow(const btSolverConstraint& c) {
-  for (int s = 0; s < 2; ++s) {
-    Side side;
-    side.solver_body = s == 0 ? c.m_solverBodyIdA : c.m_solverBodyIdB;
-    const btSolverBody& body = m_tmpSolverBodyPool[side.solver_body];
-    side.linear_jacobian = s == 0 ? c.m_contactNormal1 : c.m_contactNormal2;
-    side.angular_jacobian = s == 0 ? c.m_relpos1CrossNormal : c.m_relpos2CrossNormal;
-    // What a unit impulse on this row does to the body (as Bullet applies it).
-    side.delta_linear = side.linear_jacobian * body.internalGetInvMass();
-    side.delta_angular = s == 0 ? c.m_angularComponentA : c.m_angularComponentB;
-    sides_.push_back(side);
-  }
+  for (int s = 0; s < 2; ++s) sides_.push_back(RigidSide(c, s));
 }
 
 void DirectContactSolver::AddMultibodyRow(const btMultiBodySolverConstraint& c) {
@@ -50,12 +54,7 @@ void DirectContactSolver::AddMultibodyRow(const btMultiBodySolverConstraint& c) 
       side.dofs = multibody->getNumDofs() + 6;
       side.first_dof = multibody->hasFixedBase() ? 6 : 0;
     } else {
-      side.solver_body = s == 0 ? c.m_solverBodyIdA : c.m_solverBodyIdB;
-      const btSolverBody& body = m_tmpSolverBodyPool[side.solver_body];
-      side.linear_jacobian = s == 0 ? c.m_contactNormal1 : c.m_contactNormal2;
-      side.angular_jacobian = s == 0 ? c.m_relpos1CrossNormal : c.m_relpos2CrossNormal;
-      side.delta_linear = side.linear_jacobian * body.internalGetInvMass();
-      side.delta_angular = s == 0 ? c.m_angularComponentA : c.m_angularComponentB;
+      side = RigidSide(c, s);
     }
     sides_.push_back(side);
   }

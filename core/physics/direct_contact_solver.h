@@ -56,6 +56,8 @@ class DirectContactSolver : public btMultiBodyMLCPConstraintSolver {
     btVector3 delta_linear{0, 0, 0}, delta_angular{0, 0, 0};
   };
   bool DirectApplies() const;
+  template <typename Row>
+  Side RigidSide(const Row& c, int s) const;
   void AddRigidRow(const btSolverConstraint& c);
   void AddMultibodyRow(const btMultiBodySolverConstraint& c);
   btScalar Coupling(const Side& a, const Side& b) const;

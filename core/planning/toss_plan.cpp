@@ -73,7 +73,7 @@ class KnotBuilder {
 
   // Rest to rest through waypoints (arm positions), evenly timed over T, velocities at the
   // interior waypoints from central differences, accelerations 0 there.
-  void Through(const std::vector<Eigen::VectorXd>& waypoints_arm, double T, const std::string& first_phase) {
+  void Through(const std::vector<Eigen::VectorXd>& waypoints_arm, double T) {
     const double t0 = now_s();
     const int n = static_cast<int>(waypoints_arm.size());
     const double dt = T / n;
@@ -87,7 +87,6 @@ class KnotBuilder {
         Add(t, waypoints_arm[i], qd, Eigen::VectorXd::Zero(qd.size()));
       }
     }
-    (void)first_phase;
   }
 
   std::vector<TrajectoryKnot>& knots() { return knots_; }
@@ -357,6 +356,14 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
   KnotBuilder b(robot, plan.arm_q_indices);
   auto segment = [&](const std::string& phase) { plan.segments.push_back({phase, b.now_s(), b.now_s()}); };
   auto close_segment = [&] { plan.segments.back().end_time_s = b.now_s(); };
+  // The hand straight from one held-frame pose to another, at the approach speed (or slower, to
+  // stay within the move limits).
+  auto straight_move = [&](const Eigen::Isometry3d& X_WFrom, const Eigen::Isometry3d& X_WTo,
+                           const Eigen::VectorXd& q_from, const Eigen::VectorXd& q_to) {
+    const double T = std::max(PathLength(X_WFrom, X_WTo) / options.approach_speed_mps,
+                              b.MoveDuration(b.Arm(q_from), b.Arm(q_to), fv, fa));
+    b.Through(StraightLine(robot, scene, grasp, X_WFrom, X_WTo, q_from, q_to, 4, b), T);
+  };
 
   // pregrasp: open the fingers, move to the pregrasp pose.
   b.Rest(0.0, b.Arm(q_start), "pregrasp").gripper_width_m = grasp.open_width_m;
@@ -369,14 +376,7 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
   // grasp: straight in along the fingers.
   segment("grasp");
   b.knots().back().phase = "grasp";
-  {
-    const double dist_m = PathLength(grasp.X_WHeld_pregrasp, grasp.X_WHeld_grasp);
-    const double T = std::max(dist_m / options.approach_speed_mps,
-                              b.MoveDuration(b.Arm(grasp.q_pregrasp), b.Arm(grasp.q_grasp), fv, fa));
-    b.Through(StraightLine(robot, scene, grasp, grasp.X_WHeld_pregrasp, grasp.X_WHeld_grasp, grasp.q_pregrasp,
-                           grasp.q_grasp, 4, b),
-              T, "grasp");
-  }
+  straight_move(grasp.X_WHeld_pregrasp, grasp.X_WHeld_grasp, grasp.q_pregrasp, grasp.q_grasp);
   close_segment();
 
   // close: squeeze; the fingers travel (open − ring)/2 each at the gripper speed, then settle.
@@ -390,14 +390,7 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
   // lift: straight up.
   segment("lift");
   b.knots().back().phase = "lift";
-  {
-    const double dist_m = PathLength(grasp.X_WHeld_grasp, grasp.X_WHeld_lift);
-    const double T = std::max(dist_m / options.approach_speed_mps,
-                              b.MoveDuration(b.Arm(grasp.q_grasp), b.Arm(grasp.q_lift), fv, fa));
-    b.Through(StraightLine(robot, scene, grasp, grasp.X_WHeld_grasp, grasp.X_WHeld_lift, grasp.q_grasp, grasp.q_lift,
-                           4, b),
-              T, "lift");
-  }
+  straight_move(grasp.X_WHeld_grasp, grasp.X_WHeld_lift, grasp.q_grasp, grasp.q_lift);
   close_segment();
 
   // pre-throw: slowly to the throw's start, then settle there.
