@@ -24,6 +24,7 @@ if(RINGTOSS_FUZZ)
 endif()
 
 # Every dependency is a Debian package; scripts/setup.sh installs them.
+find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EIGEN3 REQUIRED IMPORTED_TARGET eigen3)
 pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)
