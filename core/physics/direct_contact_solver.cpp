@@ -1,9 +1,13 @@
 #include "core/physics/direct_contact_solver.h"
 
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <cmath>
 #include <algorithm>
+#include <vector>
 
 
 namespace ringtoss {
@@ -22,6 +26,66 @@ bool DirectContactSolver::DirectApplies() const {
   return !iterative_only_ && m_multiBodyNormalContactConstraints.size() > 0 && rows <= max_direct_rows_ &&
          m_multiBodyTorsionalFrictionContactConstraints.size() == 0 &&
          m_tmpSolverContactRollingFrictionConstraintPool.size() == 0;
+}
+
+void DirectContactSolver::KeepOnePointPerPinchingLink(btPersistentManifold** manifolds, int count) {
+  // A manifold between a dynamic rigid body and a multibody link, with the normal from the link
+  // into the body (the first point's: a manifold's points share one normal up to collision noise).
+  struct Touch {
+    btPersistentManifold* manifold;
+    const btCollisionObject* body;
+    const btMultiBodyLinkCollider* link;
+    btVector3 normal;
+  };
+  std::vector<Touch> touches;
+  for (int m = 0; m < count; ++m) {
+    btPersistentManifold* manifold = manifolds[m];
+    if (manifold->getNumContacts() == 0) continue;
+    const auto* link0 = btMultiBodyLinkCollider::upcast(manifold->getBody0());
+    const auto* link1 = btMultiBodyLinkCollider::upcast(manifold->getBody1());
+    if ((link0 == nullptr) == (link1 == nullptr)) continue;
+    const btCollisionObject* body = link0 ? manifold->getBody1() : manifold->getBody0();
+    if (btRigidBody::upcast(body) == nullptr || body->isStaticOrKinematicObject()) continue;
+    // getNormalWorldOnB points from body 1 towards body 0.
+    const btVector3 normal_on_1 = manifold->getContactPoint(0).m_normalWorldOnB;
+    touches.push_back({manifold, body, link0 ? link0 : link1, link1 ? normal_on_1 : -normal_on_1});
+  }
+  constexpr btScalar kOpposed = -0.5;  // cos 120°
+  for (const Touch& t : touches) {
+    bool pinched = false;
+    for (const Touch& u : touches) {
+      pinched = pinched || (u.body == t.body && u.link->m_multiBody == t.link->m_multiBody && u.link != t.link &&
+                            u.normal.dot(t.normal) < kOpposed);
+    }
+    if (!pinched || t.manifold->getNumContacts() == 0) continue;
+    // This (body, link) pair's deepest point over all its manifolds; every other point goes.
+    btPersistentManifold* deepest_manifold = nullptr;
+    int deepest = -1;
+    for (const Touch& u : touches) {
+      if (u.body != t.body || u.link != t.link) continue;
+      for (int p = 0; p < u.manifold->getNumContacts(); ++p) {
+        if (!deepest_manifold ||
+            u.manifold->getContactPoint(p).getDistance() < deepest_manifold->getContactPoint(deepest).getDistance()) {
+          deepest_manifold = u.manifold;
+          deepest = p;
+        }
+      }
+    }
+    for (const Touch& u : touches) {
+      if (u.body != t.body || u.link != t.link) continue;
+      for (int p = u.manifold->getNumContacts() - 1; p >= 0; --p) {
+        if (u.manifold == deepest_manifold && p == deepest) continue;
+        // removeContactPoint moves the last point into p: follow the kept one if it was last.
+        if (u.manifold == deepest_manifold && deepest == u.manifold->getNumContacts() - 1) deepest = p;
+        u.manifold->removeContactPoint(p);
+      }
+    }
+  }
+}
+
+void DirectContactSolver::convertContacts(btPersistentManifold** manifolds, int count, const btContactSolverInfo& info) {
+  if (!iterative_only_) KeepOnePointPerPinchingLink(manifolds, count);
+  btMultiBodyConstraintSolver::convertContacts(manifolds, count, info);
 }
 
 // Side s (0: A, 1: B) of a row on a rigid body. Both row types name these fields alike.

@@ -39,6 +39,7 @@ class DirectContactSolver : public btMultiBodyMLCPConstraintSolver {
   long long rejected_solves() const { return rejected_solves_; }
 
  protected:
+  void convertContacts(btPersistentManifold** manifolds, int count, const btContactSolverInfo& info) override;
   void createMLCPFast(const btContactSolverInfo& info) override;
   bool solveMLCP(const btContactSolverInfo& info) override;
 
@@ -55,6 +56,13 @@ class DirectContactSolver : public btMultiBodyMLCPConstraintSolver {
     btVector3 linear_jacobian{0, 0, 0}, angular_jacobian{0, 0, 0};
     btVector3 delta_linear{0, 0, 0}, delta_angular{0, 0, 0};
   };
+  // A body pinched between two links of a multibody (normals opposed) keeps, per link, only its
+  // deepest contact point: a pad pressing the ring's tube touches it along a line, which Bullet's
+  // persistent manifolds sample with 1-4 points that wander along it as the hand moves (17 rows
+  // instead of 9 in a held swing). One point per pad with the pad's torsional friction carries the
+  // same loads: the two antipodal points resist every moment but the twist about the squeeze
+  // axis, and the spinning friction resists that.
+  static void KeepOnePointPerPinchingLink(btPersistentManifold** manifolds, int count);
   bool DirectApplies() const;
   template <typename Row>
   Side RigidSide(const Row& c, int s) const;

@@ -35,6 +35,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -419,7 +420,7 @@ void TimeRounds(ScenarioResult& result, std::array<std::unique_ptr<Sim>, 3>& sim
   const auto& jm = result.engines[1].round_s;
   const auto& mj = result.engines[2].round_s;
   std::vector<double> torque, motors, tm;
-  for (int i = 0; i < kRounds; ++i) {
+  for (int i = 0; i < kRounds && !ct.empty() && !jm.empty(); ++i) {
     tm.push_back(jm[i] / ct[i]);  // (steps/ct) / (steps/jm)
     if (!mj.empty()) {
       torque.push_back(mj[i] / ct[i]);
@@ -439,7 +440,10 @@ void TimeRounds(ScenarioResult& result, std::array<std::unique_ptr<Sim>, 3>& sim
 
 std::array<std::unique_ptr<Sim>, 3> MakeSims(const Setup& setup, const VectorXd& q, ScenarioResult& result) {
   std::array<std::unique_ptr<Sim>, 3> sims;
+  // A profiling aid: RINGTOSS_BENCH_ONLY=torque|motors|mujoco builds that engine alone (no ratios).
+  const char* only = std::getenv("RINGTOSS_BENCH_ONLY");
   for (int e = 0; e < 3; ++e) {
+    if (only != nullptr && std::string(only) != EngineName(kEngines[e])) continue;
     sims[e] = MakeSim(kEngines[e], setup, q);
     result.engines[e].present = sims[e] != nullptr;
   }
