@@ -83,10 +83,6 @@ void DirectContactSolver::KeepOnePointPerPinchingLink(btPersistentManifold** man
   }
 }
 
-void DirectContactSolver::convertContacts(btPersistentManifold** manifolds, int count, const btContactSolverInfo& info) {
-  if (!iterative_only_) KeepOnePointPerPinchingLink(manifolds, count);
-  btMultiBodyConstraintSolver::convertContacts(manifolds, count, info);
-}
 
 // Side s (0: A, 1: B) of a row on a rigid body. Both row types name these fields alike.
 template <typename Row>

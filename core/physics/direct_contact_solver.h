@@ -21,6 +21,11 @@
 #include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
 #include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
 
+#include <memory>
+#include <vector>
+
+#include "core/physics/multibody_response.h"
+
 namespace ringtoss {
 
 class DirectContactSolver : public btMultiBodyMLCPConstraintSolver {
@@ -37,6 +42,15 @@ class DirectContactSolver : public btMultiBodyMLCPConstraintSolver {
   long long iterative_solves() const { return iterative_solves_; }
   // Direct solutions rejected by the complementarity check (then solved by Gauss-Seidel).
   long long rejected_solves() const { return rejected_solves_; }
+
+  // Contacts between a supported multibody (MultibodyResponse::Supports) and another body get
+  // their rows from direct_contact_rows.cpp instead of Bullet's per-row tree walks; off: Bullet's.
+  void set_own_rows(bool own_rows) { own_rows_ = own_rows; }
+  // Test aid: every row built here is also built by Bullet, and the largest difference between
+  // the two (relative to the field's size, over every field and Jacobian entry) is kept.
+  void set_check_rows(bool check_rows) { check_rows_ = check_rows; }
+  double max_row_difference() const { return max_row_difference_; }
+  long long checked_rows() const { return checked_rows_; }
 
  protected:
   void convertContacts(btPersistentManifold** manifolds, int count, const btContactSolverInfo& info) override;
@@ -63,6 +77,14 @@ class DirectContactSolver : public btMultiBodyMLCPConstraintSolver {
   // same loads: the two antipodal points resist every moment but the twist about the squeeze
   // axis, and the spinning friction resists that.
   static void KeepOnePointPerPinchingLink(btPersistentManifold** manifolds, int count);
+  // direct_contact_rows.cpp: the rows of one manifold, as Bullet 3.24 builds them.
+  enum class RowKind { kNormal, kFriction, kSpinning };
+  const MultibodyResponse* ResponseFor(const btMultiBody* body);
+  bool OwnRowsApply(const btPersistentManifold& manifold, const btContactSolverInfo& info);
+  void AddOwnRows(btPersistentManifold* manifold, const btContactSolverInfo& info);
+  void SetupOwnRow(btMultiBodySolverConstraint& row, RowKind kind, const btVector3& axis, btManifoldPoint& point,
+                   const btContactSolverInfo& info);
+  void CheckOwnRows(btPersistentManifold** manifolds, int count, const btContactSolverInfo& info);
   bool DirectApplies() const;
   template <typename Row>
   Side RigidSide(const Row& c, int s) const;
@@ -88,6 +110,19 @@ class DirectContactSolver : public btMultiBodyMLCPConstraintSolver {
   btAlignedObjectArray<btScalar> scratch_;
   btVectorXu box_lo_, box_hi_;                // friction bounds fixed from a solution's normals
   btAlignedObjectArray<int> no_friction_;      // all -1: the boxed re-solve
+  bool own_rows_ = true;
+  bool check_rows_ = false;
+  double max_row_difference_ = 0;
+  long long checked_rows_ = 0;
+  // Per step: the response of each multibody met so far (null: not supported).
+  struct BodyResponse {
+    const btMultiBody* body;
+    std::unique_ptr<MultibodyResponse> response;  // kept from step to step: no allocation per step
+    bool current;  // updated in this convertContacts call
+    bool usable;   // supported, and its mass matrix factored
+  };
+  std::vector<BodyResponse> responses_;
+  std::vector<btPersistentManifold*> own_manifolds_, other_manifolds_;
 };
 
 }  // namespace ringtoss

@@ -390,6 +390,15 @@ void PhysicsWorld::SetTimeStep(double time_step_s) {
   }
 }
 
+void PhysicsWorld::SetCheckContactRows(bool check) {
+  if (impl_->direct_solver) impl_->direct_solver->set_check_rows(check);
+}
+
+PhysicsWorld::ContactRowCheck PhysicsWorld::contact_row_check() const {
+  const DirectContactSolver* solver = impl_->direct_solver;
+  return solver ? ContactRowCheck{solver->checked_rows(), solver->max_row_difference()} : ContactRowCheck{};
+}
+
 void PhysicsWorld::SetSolverIterations(int iterations) {
   if (iterations < 1 || iterations > 10000) {
     throw InputError("solver iterations must be 1..10000, got " + std::to_string(iterations));

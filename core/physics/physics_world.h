@@ -110,6 +110,14 @@ class PhysicsWorld {
   long long step_count() const { return step_count_; }
   const PhysicsSettings& settings() const { return settings_; }
   void SetTimeStep(double time_step_s);
+  // Test aid (direct solver only): build every contact row both ways, ours (DirectContactSolver's
+  // own rows) and Bullet's, and keep the largest relative difference. No-op without the direct solver.
+  struct ContactRowCheck {
+    long long rows = 0;
+    double max_difference = 0.0;
+  };
+  void SetCheckContactRows(bool check);
+  ContactRowCheck contact_row_check() const;
   void SetSolverIterations(int iterations);
   void SetResidualThreshold(double threshold);
 
