@@ -14,6 +14,7 @@
 #include "core/dynamics/inverse_dynamics.h"
 #include "core/kinematics/kinematics.h"
 #include "core/physics/bullet_convert.h"
+#include "core/physics/capsule_box_collision.h"
 #include "core/physics/direct_contact_solver.h"
 #include "core/physics/ring_shape.h"
 #include "core/physics/robot_multibody.h"
@@ -168,6 +169,9 @@ struct PhysicsWorld::Impl {
   InverseDynamics dynamics;
 
   btDefaultCollisionConfiguration collision_configuration;
+  // Capsule-box pairs in closed form (capsule_box_collision.h), both orders; they outlive the
+  // dispatcher that uses them.
+  CapsuleBoxCollisionAlgorithm::CreateFunc capsule_box, box_capsule;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   btDbvtBroadphase broadphase;
   std::unique_ptr<btMultiBodyConstraintSolver> solver;
@@ -261,6 +265,9 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const RobotModel& robot, const Ei
   if (q.size() != robot.num_positions() || !q.allFinite()) throw InputError("robot positions must be finite, one per joint");
   Impl& s = *impl_;
   s.dispatcher = std::make_unique<btCollisionDispatcher>(&s.collision_configuration);
+  s.box_capsule.m_swapped = true;
+  s.dispatcher->registerCollisionCreateFunc(CAPSULE_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE, &s.capsule_box);
+  s.dispatcher->registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, CAPSULE_SHAPE_PROXYTYPE, &s.box_capsule);
   // Up to 64 rows the direct solve costs less than Gauss-Seidel's iterations on this grasp.
   constexpr int kMaxDirectRows = 64;
   if (settings.direct_contact_solver) {
