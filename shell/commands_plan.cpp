@@ -252,6 +252,7 @@ void StorePlan(Session& session, TossPlan plan) {
   session.plan = std::move(plan);
   session.planned_from = Session::Planned{state.scene(), state.q()};
   session.execution.reset();
+  session.slip.reset();
 }
 
 void PlanGraspCommand(CommandContext& c) {

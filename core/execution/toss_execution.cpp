@@ -68,9 +68,11 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
   long long untouched_steps = 0;
   step_until(hold_until_s, [&] {
     const Eigen::Isometry3d X_LB = world.ThrownPoseInLink(hand);
-    report.max_slip_m = std::max(report.max_slip_m, (X_LB.translation() - X_LB0.translation()).norm());
-    report.max_slip_rotation_rad =
-        std::max(report.max_slip_rotation_rad, RotationAngle(X_LB0.linear().transpose() * X_LB.linear()));
+    const GraspSlipSample slip{plan_time(), (X_LB.translation() - X_LB0.translation()).norm(),
+                               RotationAngle(X_LB0.linear().transpose() * X_LB.linear())};
+    report.grasp_slip.push_back(slip);
+    report.max_slip_m = std::max(report.max_slip_m, slip.slip_m);
+    report.max_slip_rotation_rad = std::max(report.max_slip_rotation_rad, slip.slip_rotation_rad);
     if (!options.ideal_grasp) {
       untouched_steps = world.ThrownTouches(SceneBody::kRobot) ? 0 : untouched_steps + 1;
       if (untouched_steps >= lost_steps_limit && !report.dropped_early) {

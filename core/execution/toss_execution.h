@@ -33,6 +33,14 @@ struct FlightSample {
   BodyState state;
 };
 
+// The thrown object against the hand at one step while held: how far its frame's origin has moved
+// and how far it has turned since the end of the close.
+struct GraspSlipSample {
+  double t_s = 0.0;  // plan time
+  double slip_m = 0.0;
+  double slip_rotation_rad = 0.0;
+};
+
 struct ExecutionReport {
   Game game = Game::kRingOverPeg;
   bool ideal_grasp = false;
@@ -41,6 +49,8 @@ struct ExecutionReport {
   // close until the release command, m; and its largest turn relative to the hand, rad.
   double max_slip_m = 0.0;
   double max_slip_rotation_rad = 0.0;
+  // The same at every step over that span (the maxima are theirs).
+  std::vector<GraspSlipSample> grasp_slip;
   // When the ring last touched the fingers (world time, relative to start_time_s like the plan's).
   double release_time_s = 0.0;
   BodyState release_state;     // the ring just after it left the pads

@@ -657,6 +657,23 @@ void PhysicsWorld::SetFriction(SceneBody body, double friction, std::optional<do
   if (rolling_m) object->setRollingFriction(*rolling_m);
 }
 
+ContactCoefficients PhysicsWorld::pad_coefficients() const {
+  const Impl& s = *impl_;
+  if (!s.gripper) throw InputError("the robot has no gripper");
+  const btMultiBodyLinkCollider* collider = s.robot->multibody().getLink(s.gripper->left).m_collider;
+  if (!collider) throw InputError("the gripper's finger has no collider");
+  return {collider->getFriction(), collider->getSpinningFriction()};
+}
+
+ContactCoefficients PhysicsWorld::thrown_coefficients() const {
+  const Impl& s = *impl_;
+  const btCollisionObject* object = s.thrown == SceneBody::kPeg ? static_cast<const btCollisionObject*>(s.peg.get())
+                                                                : static_cast<const btCollisionObject*>(s.ring.get());
+  return {object->getFriction(), object->getSpinningFriction()};
+}
+
+double PhysicsWorld::gripper_pad_width_m() const { return impl_->gripper ? impl_->gripper->pad_width_m : 0.0; }
+
 // Calls visit(manifold, a, b) for every contact manifold between two of the scene's bodies, in
 // the dispatcher's (deterministic) order, until visit returns false.
 template <typename Visit>

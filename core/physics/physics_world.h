@@ -84,6 +84,13 @@ struct BodyState {
   Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();  // rad/s
 };
 
+// One body's friction coefficients as its collider carries them (Bullet combines two bodies'
+// values per contact: friction f_a·f_b, spinning s_a·f_b + s_b·f_a, each clamped to 10).
+struct ContactCoefficients {
+  double friction = 0.0;
+  double spinning_m = 0.0;  // torsional friction, a length
+};
+
 struct ContactReport {
   std::string body_a, link_a;  // link: a robot link name, or empty for a single-body object
   std::string body_b, link_b;
@@ -182,6 +189,13 @@ class PhysicsWorld {
   bool RingTouches(SceneBody body) const { return Touches(SceneBody::kRing, body); }
   bool ThrownTouches(SceneBody body) const { return Touches(thrown_body(), body); }
   bool Touches(SceneBody a, SceneBody b) const;
+  // What the contacts of the grasp use now: a finger pad's coefficients (both pads have the same)
+  // and the thrown object's. The first throws InputError without a gripper.
+  ContactCoefficients pad_coefficients() const;
+  ContactCoefficients thrown_coefficients() const;
+  // The pad face's width across the finger (the length of the pad's contact line with the ring's
+  // tube, from which the pads' default torsional friction is set). 0 without a gripper.
+  double gripper_pad_width_m() const;
 
   struct Impl;  // the Bullet objects (physics_world.cpp)
 
