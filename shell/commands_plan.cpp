@@ -261,6 +261,7 @@ void PlanGraspCommand(CommandContext& c) {
   PrintGrasp(c.session.out, grasp, state.scene().game);
   c.session.grasp = std::move(grasp);
   c.session.plan.reset();
+  c.session.slip.reset();
   c.session.planned_from = Session::Planned{state.scene(), state.q()};
 }
 

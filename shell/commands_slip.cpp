@@ -166,7 +166,8 @@ void AnalyzeSlipCommand(CommandContext& c) {
         << "\n"
         << "sim.slip_onset: " << SlipText(first) << "\n";
   } else {
-    out << "sim: none (run 'execute' or 'analyze slip --execute')\n";
+    out << "sim: none (" << (session.execution ? "the last execution welded the ring: ideal grasp" : "nothing executed")
+        << "; run 'execute' or 'analyze slip --execute')\n";
   }
   // What-if: one change at a time.
   auto scaled = [&](GraspContactModel m, double force, double friction, double spinning) {

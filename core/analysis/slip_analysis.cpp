@@ -206,8 +206,9 @@ void Assess(const GraspDemand& demand, const GraspDemands& demands, const GraspC
   const double torsion_share = Ratio(0.5 * std::abs(M_z), s * F, tiny_moment_Nm);
   const double tilt_unresisted = d > 0.0 ? 0.0 : Ratio(M_xy.norm(), 0.0, tiny_moment_Nm);
   x.combined = 0.0;
+  // The first pad (sign −1) pushes along +z: N_1 = F + F_z/2, f_1 = F_xy/2 − M_xy × z / d.
   for (const double sign : {-1.0, 1.0}) {
-    const double N = F + sign * 0.5 * F_z;
+    const double N = F - sign * 0.5 * F_z;
     const Eigen::Vector3d f = 0.5 * F_xy + sign * half_difference;
     const double u = N > 0.0 ? Ratio(f.norm(), mu * N, tiny_force_N) + torsion_share + tilt_unresisted : kInf;
     x.combined = std::max(x.combined, u);
