@@ -184,7 +184,7 @@ SlipCapacity CapacityOf(const GraspContactModel& c) {
 // Fills x's wrench, ratios, margin and critical component for one demand (not its time or phase).
 void Assess(const GraspDemand& demand, const GraspDemands& demands, const GraspContactModel& contact,
             const SlipCapacity& capacity, double inertial_scale, SlipSample& x) {
-  const double F = contact.grip_force_N, mu = contact.friction, s = contact.spinning_friction_m;
+  const double F = contact.grip_force_N, mu = contact.friction;
   const double d = contact.pad_separation_m;
   const double weight_N = demands.mass_kg * demands.gravity_mps2;
   const double tiny_force_N = kNegligibleDemand * weight_N;
@@ -200,11 +200,11 @@ void Assess(const GraspDemand& demand, const GraspDemands& demands, const GraspC
   x.squeeze = Ratio(std::abs(F_z), capacity.squeeze_N, tiny_force_N);
   // The split between the pads (the first at z = −d/2, the second at +d/2): f_1 + f_2 = F_xy and
   // (d/2) z × (f_2 − f_1) = M_xy, so f_2 − f_1 = (2/d) M_xy × z; torsion τ_i = M_z N_i / (2F), so
-  // |τ_i| / (s N_i) = |M_z| / (2 s F) at both pads.
+  // |τ_i| / (s N_i) = |M_z| / (2 s F) at both pads: the torsion ratio.
   const Eigen::Vector3d half_difference =
       d > 0.0 ? Eigen::Vector3d(M_xy.cross(Eigen::Vector3d::UnitZ()) / d) : Eigen::Vector3d::Zero();
-  const double torsion_share = Ratio(0.5 * std::abs(M_z), s * F, tiny_moment_Nm);
-  const double tilt_unresisted = d > 0.0 ? 0.0 : Ratio(M_xy.norm(), 0.0, tiny_moment_Nm);
+  const double torsion_share = x.torsion;
+  const double tilt_unresisted = d > 0.0 ? 0.0 : x.tilt;  // no couple without a thickness
   x.combined = 0.0;
   // The first pad (sign −1) pushes along +z: N_1 = F + F_z/2, f_1 = F_xy/2 − M_xy × z / d.
   for (const double sign : {-1.0, 1.0}) {
