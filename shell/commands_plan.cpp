@@ -252,6 +252,7 @@ void StorePlan(Session& session, TossPlan plan) {
   session.plan = std::move(plan);
   session.planned_from = Session::Planned{state.scene(), state.q()};
   session.execution.reset();
+  session.slip.reset();
 }
 
 void PlanGraspCommand(CommandContext& c) {
@@ -260,6 +261,7 @@ void PlanGraspCommand(CommandContext& c) {
   PrintGrasp(c.session.out, grasp, state.scene().game);
   c.session.grasp = std::move(grasp);
   c.session.plan.reset();
+  c.session.slip.reset();
   c.session.planned_from = Session::Planned{state.scene(), state.q()};
 }
 
