@@ -30,8 +30,10 @@ bool MultibodyResponse::Update(const btMultiBody& body) {
     w_W_.resize(n);
     v_W_.resize(n);
     c_W_.resize(n);
-    lin_.resize(n);
-    Iw_.resize(n);
+    v_O_.resize(n);
+    composite_mass_.resize(n);
+    composite_h_.resize(n);
+    composite_J_.resize(n);
     L_.resize(n * n);
     inverse_diagonal_.resize(n);
     x_.resize(n);
@@ -45,28 +47,40 @@ bool MultibodyResponse::Update(const btMultiBody& body) {
     w_W_[i] = R_WL * link.getAxisTop(0);
     v_W_[i] = R_WL * link.getAxisBottom(0);
   }
-  // M = Σ_k J_kᵀ diag(m_k, I_k) J_k over the links k, J_k the centre Jacobian of link k, whose
-  // column j (an ancestor of k, or k) is (ω_j, v_j + ω_j × (c_k − c_j)). Lower triangle only:
-  // along a chain an ancestor has the smaller index.
-  std::fill(L_.begin(), L_.end(), 0.0);
+  // M by the composite-rigid-body algorithm, in world axes about a point O at the base: M_ij =
+  // S_i · (I_j^c S_j) for i = j or an ancestor of j, where S_j = (ω_j, v_j − ω_j × (c_j − O)) is
+  // dof j's motion about O and I_j^c the inertia of the subtree at link j, kept as its mass m,
+  // first moment h = Σ m_k (c_k − O) and second moment J = Σ I_k + m_k ((r·r) 1 − r rᵀ), r = c_k − O.
+  const btVector3 O = body.getBasePos();
   for (int k = 0; k < n; ++k) {
-    const std::vector<int>& chain = chain_[k];
-    const btScalar m = body.getLinkMass(k);
     const btMatrix3x3& R = body.getLink(k).m_cachedWorldTransform.getBasis();
-    const btVector3& I = body.getLinkInertia(k);
-    for (std::size_t a = 0; a < chain.size(); ++a) {
-      const int j = chain[a];
-      lin_[a] = v_W_[j] + w_W_[j].cross(c_W_[k] - c_W_[j]);
-      // I_W·ω = R·diag(I)·Rᵀ·ω
-      const btVector3 w_L = R.transpose() * w_W_[j];
-      Iw_[a] = R * btVector3(I.x() * w_L.x(), I.y() * w_L.y(), I.z() * w_L.z());
+    const btScalar m = body.getLinkMass(k);
+    const btVector3 r = c_W_[k] - O;
+    composite_mass_[k] = m;
+    composite_h_[k] = m * r;
+    btMatrix3x3 J = R.scaled(body.getLinkInertia(k)) * R.transpose();
+    const btScalar rr = r.dot(r);
+    for (int a = 0; a < 3; ++a) {
+      for (int b = 0; b < 3; ++b) J[a][b] += m * ((a == b ? rr : 0) - r[a] * r[b]);
     }
-    for (std::size_t a = 0; a < chain.size(); ++a) {
-      for (std::size_t b = 0; b <= a; ++b) {
-        // chain[b] is chain[a] or below it: the larger index, the row.
-        L_[chain[b] * n + chain[a]] += m * lin_[a].dot(lin_[b]) + Iw_[a].dot(w_W_[chain[b]]);
-      }
-    }
+    composite_J_[k] = J;
+  }
+  for (int k = n - 1; k >= 0; --k) {  // children after parents: accumulate leaves first
+    const int p = parent_[k];
+    if (p < 0) continue;
+    composite_mass_[p] += composite_mass_[k];
+    composite_h_[p] += composite_h_[k];
+    composite_J_[p] += composite_J_[k];
+  }
+  std::fill(L_.begin(), L_.end(), 0.0);
+  for (int j = 0; j < n; ++j) v_O_[j] = v_W_[j] - w_W_[j].cross(c_W_[j] - O);
+  for (int j = 0; j < n; ++j) {
+    // (L, p) = I_j^c S_j: p = m v + ω × h, L = J ω + h × v.
+    const btVector3& w = w_W_[j];
+    const btVector3& v = v_O_[j];
+    const btVector3 p = composite_mass_[j] * v + w.cross(composite_h_[j]);
+    const btVector3 L = composite_J_[j] * w + composite_h_[j].cross(v);
+    for (const int i : chain_[j]) L_[j * n + i] = w_W_[i].dot(L) + v_O_[i].dot(p);
   }
   // In-place Cholesky of the lower triangle.
   for (int j = 0; j < n; ++j) {

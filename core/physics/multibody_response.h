@@ -5,7 +5,7 @@
 // Why: Bullet computes both per constraint row, by walking the whole tree (fillContactJacobian-
 // MultiDof) and running an articulated-body pass (calcAccelerationDeltasMultiDof): about 7,000
 // instructions a row, a third of a held step. Here the joint axes and link centres are read once
-// per step, the mass matrix is built from them (Σ over links of Jᵀ·M_link·J) and factored once;
+// per step, the mass matrix is built from them (composite rigid bodies) and factored once;
 // a row then costs a dot product per dof and a 9×9 triangular solve.
 //
 // Layout as Bullet's: 6 base entries (zero for a fixed base), then one entry per dof.
@@ -40,7 +40,10 @@ class MultibodyResponse {
   std::vector<std::vector<int>> chain_;    // per link: itself, then its ancestors up to the root
   std::vector<btVector3> w_W_, v_W_;       // per link: ω and the centre's velocity per unit joint rate
   std::vector<btVector3> c_W_;             // per link: the centre of mass
-  std::vector<btVector3> lin_, Iw_;        // scratch, per chain entry
+  std::vector<btVector3> v_O_;             // per dof: its motion's linear part at the base
+  std::vector<btScalar> composite_mass_;   // per link: its subtree's mass, first and second moment
+  std::vector<btVector3> composite_h_;
+  std::vector<btMatrix3x3> composite_J_;
   // M's Cholesky factor L (M = L·Lᵀ), row-major n×n, lower triangle; and 1 / L_jj. Hand-written:
   // for n = 9 Eigen's dynamic-size factor and solves cost several times the arithmetic.
   std::vector<double> L_, inverse_diagonal_;
