@@ -1,5 +1,6 @@
 #include "core/physics/direct_contact_solver.h"
 
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -28,6 +29,23 @@ bool DirectContactSolver::DirectApplies() const {
          m_tmpSolverContactRollingFrictionConstraintPool.size() == 0;
 }
 
+namespace {
+
+// Whether `point` touches `body` on a capsule or a cylinder (a compound's child, or the body's own
+// shape): a round primitive pressed by a flat pad touches it along a line.
+bool TouchesOnRoundPrimitive(const btCollisionObject* body, bool body_is_0, const btManifoldPoint& point) {
+  const btCollisionShape* shape = body->getCollisionShape();
+  if (shape->isCompound()) {
+    const auto* compound = static_cast<const btCompoundShape*>(shape);
+    const int child = body_is_0 ? point.m_index0 : point.m_index1;
+    if (child < 0 || child >= compound->getNumChildShapes()) return false;
+    shape = compound->getChildShape(child);
+  }
+  return shape->getShapeType() == CAPSULE_SHAPE_PROXYTYPE || shape->getShapeType() == CYLINDER_SHAPE_PROXYTYPE;
+}
+
+}  // namespace
+
 void DirectContactSolver::KeepOnePointPerPinchingLink(btPersistentManifold** manifolds, int count) {
   // A manifold between a dynamic rigid body and a multibody link, with the normal from the link
   // into the body (the first point's: a manifold's points share one normal up to collision noise).
@@ -52,12 +70,24 @@ void DirectContactSolver::KeepOnePointPerPinchingLink(btPersistentManifold** man
   }
   constexpr btScalar kOpposed = -0.5;  // cos 120°
   for (const Touch& t : touches) {
+    if (t.manifold->getNumContacts() == 0) continue;  // already reduced with an earlier manifold
     bool pinched = false;
     for (const Touch& u : touches) {
       pinched = pinched || (u.body == t.body && u.link->m_multiBody == t.link->m_multiBody && u.link != t.link &&
                             u.normal.dot(t.normal) < kOpposed);
     }
-    if (!pinched || t.manifold->getNumContacts() == 0) continue;
+    // Only line contacts: a face pressed on a pad (the flat and dented profiles) needs its
+    // manifold's spread of points, or the two pads' single points sit at different corners and the
+    // squeeze becomes a couple that spins the ring out of the grasp.
+    bool line_contact = true;
+    for (const Touch& u : touches) {
+      if (u.body != t.body || u.link != t.link) continue;
+      for (int p = 0; p < u.manifold->getNumContacts(); ++p) {
+        line_contact = line_contact &&
+                       TouchesOnRoundPrimitive(u.body, u.manifold->getBody0() == u.body, u.manifold->getContactPoint(p));
+      }
+    }
+    if (!pinched || !line_contact) continue;
     // This (body, link) pair's deepest point over all its manifolds; every other point goes.
     btPersistentManifold* deepest_manifold = nullptr;
     int deepest = -1;
@@ -82,7 +112,6 @@ void DirectContactSolver::KeepOnePointPerPinchingLink(btPersistentManifold** man
     }
   }
 }
-
 
 // Side s (0: A, 1: B) of a row on a rigid body. Both row types name these fields alike.
 template <typename Row>

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "core/analysis/flight.h"
 #include "core/kinematics/kinematics.h"
@@ -134,6 +135,26 @@ TEST_F(TossPlanTest, RealGraspLandsOverThePeg) {
   EXPECT_FALSE(r.robot_touched_after_release) << r.robot_touch_link << " at " << r.robot_touch_time_s;
   EXPECT_LT(r.max_slip_m, 0.005);
   EXPECT_TRUE(r.over_peg.over_peg) << r.over_peg.reason;
+}
+
+// The flattened and dented rings (the study's variations), real grasp: held by the faces of
+// their flats or notch, which the contact model must not reduce to one point per pad (a point at
+// a different corner of each face made the squeeze a couple and threw the ring 8-12 cm off).
+TEST(ProfileTossTest, FlatAndDentedRingsLandOverThePegWithTheRealGrasp) {
+  for (const char* scene : {"/scenes/ring_toss_flat.yaml", "/scenes/ring_toss_dented.yaml"}) {
+    SCOPED_TRACE(scene);
+    const LoadedScene loaded = LoadSceneFile(std::string(RINGTOSS_SOURCE_DIR) + scene);
+    TossPlanOptions options;
+    options.time_step_s = loaded.scene.time_step_s;
+    const TossPlan plan = PlanToss(loaded.scene, loaded.robot, InitialQ(loaded), options);
+    PhysicsWorld world(loaded.scene, loaded.robot, InitialQ(loaded), PhysicsSettings{});
+    const ExecutionReport r = ExecuteTossPlan(world, loaded.scene, loaded.robot, plan, {});
+    EXPECT_TRUE(r.released);
+    EXPECT_FALSE(r.robot_touched_after_release) << r.robot_touch_link;
+    EXPECT_LT(r.max_slip_m, 0.005);
+    EXPECT_LT(r.landing_error_m, 0.01);
+    EXPECT_TRUE(r.over_peg.over_peg) << r.over_peg.reason;
+  }
 }
 
 // The inverted game (scenes/inverted_toss.yaml): the same planner holds the peg across its side
