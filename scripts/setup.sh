@@ -13,6 +13,7 @@ packages=(
   libeigen3-dev liburdfdom-dev liburdfdom-headers-dev libyaml-cpp-dev libedit-dev
   libgtest-dev libgmock-dev libbenchmark-dev libnlopt-cxx-dev libbullet-dev
   liborocos-kdl-dev libkdl-parser-dev libmujoco-dev
+  librsvg2-dev librsvg2-bin   # the plot tests rasterise SVG with librsvg; rsvg-convert for looking at plots
 )
 
 missing=()

@@ -246,18 +246,29 @@ Args CommandTable::Bind(const Command& command, const std::vector<std::string>& 
       args.values_[name] = {};
       continue;
     }
-    std::string value;
-    if (inline_value) {
-      value = *inline_value;
-    } else if (i + 1 < arg_words.size()) {
-      value = arg_words[++i];
+    const std::string wanted = option->choices.empty() ? option->value_name : JoinChoices(option->choices);
+    std::vector<std::string> values;
+    if (inline_value && option->value_count == 1) {
+      values.push_back(*inline_value);
+    } else if (inline_value) {
+      throw InputError("option " + name + " takes " + std::to_string(option->value_count) + " values (" + wanted +
+                       "), not " + name + "=...");
     } else {
-      throw InputError("option " + name + " needs a value (" +
-                       (option->choices.empty() ? option->value_name : JoinChoices(option->choices)) + ")");
+      for (int k = 0; k < option->value_count; ++k) {
+        if (i + 1 >= arg_words.size()) {
+          throw InputError("option " + name + (option->value_count == 1 ? " needs a value (" : " needs values (") +
+                           wanted + ")");
+        }
+        values.push_back(arg_words[++i]);
+      }
     }
-    Check(name, option->choices.empty() ? option->kind : ArgKind::kChoice, option->choices, value);
-    args.values_[name] = {value};
-    if (option->kind == ArgKind::kNumber) args.numbers_[name] = {*ParseNumber(value)};
+    std::vector<double> numbers;
+    for (const std::string& value : values) {
+      Check(name, option->choices.empty() ? option->kind : ArgKind::kChoice, option->choices, value);
+      if (option->kind == ArgKind::kNumber) numbers.push_back(*ParseNumber(value));
+    }
+    args.values_[name] = std::move(values);
+    if (option->kind == ArgKind::kNumber) args.numbers_[name] = std::move(numbers);
   }
 
   const std::string usage = " (usage: " + command.Usage() + ")";

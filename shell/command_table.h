@@ -46,6 +46,7 @@ struct OptionSpec {
   ArgKind kind = ArgKind::kWord;
   std::string value_name{};  // shown in usage
   std::vector<std::string> choices{};
+  int value_count = 1;  // words taken after the name ("--distance MIN MAX STEPS": 3); no "=" then
 };
 
 // The arguments of one command line, bound to the command's spec.

@@ -13,6 +13,7 @@
 #include "core/math/pose.h"
 #include "core/trajectory/trajectory_csv.h"
 #include "shell/commands.h"
+#include "shell/current_plan.h"
 #include "shell/format.h"
 #include "shell/session.h"
 
@@ -56,24 +57,6 @@ TossPlanOptions OptionsFromArgs(const Session& session, const Args& args) {
   o.ignore_limits = args.flag("--ignore-limits");
   o.circular.ignore_limits = o.ignore_limits;
   return o;
-}
-
-bool SameScene(const Scene& a, const Scene& b) {
-  auto same = [](const Eigen::Isometry3d& x, const Eigen::Isometry3d& y) { return x.isApprox(y, 1e-12); };
-  return same(a.ring.X_WRing, b.ring.X_WRing) && same(a.peg.X_WCylinder, b.peg.X_WCylinder) &&
-         same(a.platform.X_WBox, b.platform.X_WBox) && same(a.robot.X_WBase, b.robot.X_WBase) &&
-         a.source_path == b.source_path;
-}
-
-// The plan, if it was made from the scene and joints as they are now.
-const TossPlan& RequireCurrentPlan(Session& session) {
-  const SceneState& state = session.RequireScene();
-  if (!session.plan) throw InputError("no plan yet: run 'plan' (or 'plan grasp' and 'plan throw') first");
-  if (!session.planned_from || !SameScene(session.planned_from->scene, state.scene()) ||
-      !session.planned_from->q.isApprox(state.q(), 0.0)) {
-    throw InputError("the scene or the joints changed since the plan was made: plan again");
-  }
-  return *session.plan;
 }
 
 std::string Deg(double rad) { return Fixed(rad / kRadPerDeg, 3); }

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "core/analysis/reach_map.h"
 #include "core/execution/toss_execution.h"
 #include "core/physics/physics_world.h"
 #include "core/planning/toss_plan.h"
@@ -46,6 +47,8 @@ struct Session {
   std::optional<TossPlan> plan;
   std::optional<Planned> planned_from;
   std::optional<ExecutionReport> execution;
+  // The last reach map (analyze reach), for plot reach.
+  std::optional<ReachMap> reach;
   // Relative paths in commands resolve against the folder of the file being run (empty: cwd).
   std::filesystem::path base_dir;
   int source_depth = 0;

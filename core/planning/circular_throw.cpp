@@ -19,6 +19,8 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 // More travel barely lowers the grasp's load and lengthens the throw and the pre-throw.
 constexpr double kDefaultMaxTravel_rad = std::numbers::pi;
 constexpr int kIkAttempts = 40;
+// Longest throw accepted (s): the default scene's lasts 4.8 s.
+constexpr double kMaxThrowDuration_s = 30.0;
 
 struct JointAxis {
   Eigen::Vector3d point_W;
@@ -229,6 +231,13 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
       travel_rad = 0.5 * omega * steps * h_s;
       const double T_cv = travel_rad / omega;
       const double T_ca = 2.0 * T_cv;
+      // A goal just outside the circle leaves a tangent of almost nothing: the throw would crawl
+      // for hours (found by the reach map at a goal 1e-16 m beyond a 0.6 m circle).
+      if (T_ca > kMaxThrowDuration_s) {
+        why_not = "radius " + ShortestText(radius_m) + " m: the goal is too close to the circle (tangent " +
+                  FixedText(tangent_length_m, 6) + " m), the throw would last " + FixedText(T_ca, 1) + " s";
+        continue;
+      }
       const double accel = rate_rad_s / T_ca;  // signed, = ω / (2 T_cv)
       if (!options.ignore_limits && std::abs(accel) > a_limit) {
         why_not = "a travel of " + Deg(travel_rad) + " needs " + FixedText(std::abs(accel), 4) + " rad/s², over " +

@@ -1,0 +1,173 @@
+#include "core/analysis/reach_map.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/analysis/flight.h"
+#include "core/errors.h"
+#include "core/planning/grasp_plan.h"
+#include "core/text/number_text.h"
+
+namespace ringtoss {
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+double BaseYaw(const Scene& scene) {
+  const Eigen::Vector3d x = scene.robot.X_WBase.linear().col(0);
+  return std::atan2(x.y(), x.x());
+}
+
+Eigen::Vector3d TargetOrigin(const Scene& scene) {
+  return scene.game == Game::kPegIntoRing ? Eigen::Vector3d(scene.ring.X_WRing.translation())
+                                          : Eigen::Vector3d(scene.peg.X_WCylinder.translation());
+}
+
+bool Contains(const std::string& text, const char* part) { return text.find(part) != std::string::npos; }
+
+}  // namespace
+
+ReachGrid DefaultReachGrid(const Scene& scene) {
+  ReachGrid grid;
+  const Eigen::Vector3d rel = TargetOrigin(scene) - scene.robot.X_WBase.translation();
+  const double azimuth = std::atan2(rel.y(), rel.x()) - BaseYaw(scene);
+  // Whole degrees, so the table's azimuths are round.
+  const double centre_deg = std::round(std::remainder(azimuth, 2.0 * std::numbers::pi) / kRadPerDeg);
+  grid.azimuth_min_rad = (centre_deg - 60.0) * kRadPerDeg;
+  grid.azimuth_max_rad = (centre_deg + 60.0) * kRadPerDeg;
+  grid.azimuth_steps = 7;
+  return grid;
+}
+
+void ValidateReachGrid(const ReachGrid& g) {
+  auto range = [](double min, double max, int steps, const char* what) {
+    if (!std::isfinite(min) || !std::isfinite(max)) throw InputError(std::string("reach grid: ") + what + " must be finite");
+    if (min > max) throw InputError(std::string("reach grid: ") + what + " MIN must be <= MAX");
+    if (steps < 1 || steps > 200) throw InputError(std::string("reach grid: ") + what + " STEPS must be 1 to 200");
+    if (steps == 1 && min != max) {
+      throw InputError(std::string("reach grid: ") + what + " with 1 step needs MIN == MAX");
+    }
+  };
+  range(g.distance_min_m, g.distance_max_m, g.distance_steps, "distance");
+  range(g.azimuth_min_rad, g.azimuth_max_rad, g.azimuth_steps, "azimuth");
+  if (!(g.distance_min_m > 0.0)) throw InputError("reach grid: distances must be > 0 m");
+  if (g.azimuth_max_rad - g.azimuth_min_rad > 2.0 * std::numbers::pi + 1e-9) {
+    throw InputError("reach grid: the azimuth range must be at most 360 deg");
+  }
+}
+
+double GridValue(double min, double max, int steps, int i) {
+  return steps == 1 ? min : min + (max - min) * i / (steps - 1);
+}
+
+SampledThrowOptions ReachSampledOptions() {
+  SampledThrowOptions o;
+  o.max_tries = 4;
+  o.max_samples = 150;
+  o.timeout_ms = 1e12;
+  return o;
+}
+
+int ReachMap::Reachable(std::size_t strategy_index) const {
+  int n = 0;
+  for (const ReachCell& c : cells) n += strategy_index < c.results.size() && c.results[strategy_index].reachable;
+  return n;
+}
+
+std::string ReachReasonCategory(const std::string& message) {
+  // The circular planner ends with its nearest candidate's reason, the sampled one with its last.
+  std::string why = message;
+  for (const char* tail : {"the nearest: ", "last failure: "}) {
+    const std::size_t at = message.rfind(tail);
+    if (at != std::string::npos) why = message.substr(at + std::string(tail).size());
+  }
+  if (Contains(why, "not inside the goal's distance") || Contains(why, "too close to the")) return "goal too close";
+  if (Contains(why, "must be above its goal")) return "goal too high";
+  if (Contains(why, "out of reach") || Contains(why, "unreachable")) return "release out of reach";
+  if (Contains(why, "rad/s², over") || (Contains(why, "acceleration") && Contains(why, "limit"))) {
+    return "joint acceleration limit";
+  }
+  if (Contains(why, "rad/s, over") || (Contains(why, "velocity") && Contains(why, "limit"))) return "joint velocity limit";
+  if (Contains(why, "to stop") || Contains(why, "come to rest")) return "no room to stop";
+  if (Contains(why, "position") || Contains(why, "would pass") || Contains(why, "no travel")) return "joint position limit";
+  if (Contains(why, "optimisation") || Contains(why, "release state off") || Contains(why, "singular")) {
+    return "no trajectory found";
+  }
+  if (Contains(why, "budget ran out")) return "time budget";
+  return "other";
+}
+
+ReachMap ComputeReachMap(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
+                         const ReachOptions& options, const WorkControl& control) {
+  ValidateReachGrid(options.grid);
+  if (options.strategies.empty()) throw InputError("reach map: no strategy to try");
+  if (!(options.hit_tolerance_m > 0.0) || !std::isfinite(options.hit_tolerance_m)) {
+    throw InputError("reach map: the hit tolerance must be > 0 m");
+  }
+  ReachMap map;
+  map.grid = options.grid;
+  map.strategies = options.strategies;
+  map.hit_tolerance_m = options.hit_tolerance_m;
+  map.p_base_W = scene.robot.X_WBase.translation();
+  map.base_yaw_rad = BaseYaw(scene);
+  const ReachGrid& g = options.grid;
+  const Eigen::Vector3d p_target0_W = TargetOrigin(scene);
+  for (int ia = 0; ia < g.azimuth_steps; ++ia) {
+    for (int id = 0; id < g.distance_steps; ++id) {
+      ReachCell cell;
+      cell.distance_m = GridValue(g.distance_min_m, g.distance_max_m, g.distance_steps, id);
+      cell.azimuth_rad = GridValue(g.azimuth_min_rad, g.azimuth_max_rad, g.azimuth_steps, ia);
+      const double world_azimuth = cell.azimuth_rad + map.base_yaw_rad;
+      cell.p_target_W = Eigen::Vector3d(map.p_base_W.x() + cell.distance_m * std::cos(world_azimuth),
+                                        map.p_base_W.y() + cell.distance_m * std::sin(world_azimuth), p_target0_W.z());
+      cell.results.assign(options.strategies.size(), ReachResult{false, "not run", "", std::nan("")});
+      map.cells.push_back(std::move(cell));
+    }
+  }
+
+  // The grasp depends on the thrown object and the platform only: plan it once.
+  const GraspPlan grasp = PlanGrasp(scene, robot, q_start, options.plan.grasp);
+
+  const std::size_t columns = options.strategies.size();
+  const ParallelOutcome outcome = ParallelFor(
+      map.cells.size() * columns,
+      [&](std::size_t task) {
+        ReachCell& cell = map.cells[task / columns];
+        ReachResult& result = cell.results[task % columns];
+        Scene moved = scene;
+        if (scene.game == Game::kPegIntoRing) {
+          moved.ring.X_WRing.translation() = cell.p_target_W;
+        } else {
+          moved.peg.X_WCylinder.translation() = cell.p_target_W;
+        }
+        TossPlanOptions plan_options = options.plan;
+        plan_options.strategy = options.strategies[task % columns];
+        try {
+          const TossPlan plan = PlanThrowAndAssemble(moved, robot, q_start, grasp, plan_options);
+          result.landing_error_m = plan.predicted.landing_error_m;
+          if (plan.limit_violation) {
+            result.category = "breaks a limit";
+            result.reason = "the plan breaks a limit: " + DescribeLimitViolation(*plan.limit_violation, robot);
+          } else if (!(plan.predicted.landing_error_m <= options.hit_tolerance_m)) {
+            result.category = "landing miss";
+            result.reason = "the predicted landing is " + FixedText(plan.predicted.landing_error_m, 6) +
+                            " m from the goal (tolerance " + FixedText(options.hit_tolerance_m, 6) + " m)";
+          } else {
+            result.reachable = true;
+            result.category = "ok";
+          }
+        } catch (const PlanError& e) {
+          result.reason = e.what();
+          result.category = ReachReasonCategory(result.reason);
+        }
+      },
+      control);
+  map.cancelled = outcome.cancelled;
+  // A task that threw something other than a PlanError (a bug or bad options) is not a cell result.
+  for (std::size_t i = 0; i < outcome.errors.size(); ++i) {
+    if (outcome.errors[i]) std::rethrow_exception(outcome.errors[i]);
+  }
+  return map;
+}
+
+}  // namespace ringtoss

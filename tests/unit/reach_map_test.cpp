@@ -1,0 +1,149 @@
+// The reach map: the scene's own peg is reachable by the circular strategy, a peg 2 m out is not
+// (joint 1 would have to turn faster than its limit: the tangent speed grows with the distance),
+// the grid is laid out as documented, and the map does not depend on the thread count.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/analysis/flight.h"
+#include "core/analysis/reach_map.h"
+#include "core/errors.h"
+#include "core/scene/scene_loader.h"
+#include "core/scene/scene_state.h"
+
+namespace ringtoss {
+namespace {
+
+const char* const kScenePath = RINGTOSS_SOURCE_DIR "/scenes/ring_toss.yaml";
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+ReachOptions Options(const Scene& scene, ReachGrid grid, std::vector<ThrowStrategy> strategies) {
+  ReachOptions o;
+  o.grid = grid;
+  o.strategies = std::move(strategies);
+  o.plan.time_step_s = scene.time_step_s;
+  o.plan.sampled = ReachSampledOptions();
+  return o;
+}
+
+TEST(ReachMapTest, TheScenesPegIsReachableAndOneTwoMetresOutIsNot) {
+  const LoadedScene loaded = LoadSceneFile(kScenePath);
+  const Scene& scene = loaded.scene;
+  // The default scene's peg stands at (0, 0.70): 0.70 m from the base at 90 deg.
+  const Eigen::Vector3d peg = scene.peg.X_WCylinder.translation();
+  ASSERT_NEAR(std::hypot(peg.x(), peg.y()), 0.70, 1e-12);
+  const ReachGrid grid{.distance_min_m = 0.70, .distance_max_m = 2.0, .distance_steps = 2,
+                       .azimuth_min_rad = 90 * kDeg, .azimuth_max_rad = 90 * kDeg, .azimuth_steps = 1};
+  const ReachMap map = ComputeReachMap(scene, loaded.robot, InitialPositions(scene, loaded.robot),
+                                       Options(scene, grid, {ThrowStrategy::kCircular}), WorkControl{.threads = 2});
+  ASSERT_EQ(map.cells.size(), 2u);
+  const ReachCell& near = map.cells[0];
+  const ReachCell& far = map.cells[1];
+  // The cells' targets: at the distance and azimuth, at the peg's own height.
+  EXPECT_NEAR(near.p_target_W.x(), 0.0, 1e-12);
+  EXPECT_NEAR(near.p_target_W.y(), 0.70, 1e-12);
+  EXPECT_NEAR(far.p_target_W.y(), 2.0, 1e-12);
+  EXPECT_EQ(near.p_target_W.z(), peg.z());
+  EXPECT_TRUE(near.results[0].reachable) << near.results[0].reason;
+  EXPECT_EQ(near.results[0].category, "ok");
+  EXPECT_LE(near.results[0].landing_error_m, map.hit_tolerance_m);
+  EXPECT_FALSE(far.results[0].reachable);
+  EXPECT_FALSE(far.results[0].reason.empty());
+  EXPECT_NE(far.results[0].category, "other") << far.results[0].reason;
+  EXPECT_EQ(map.Reachable(0), 1);
+  // Independent truth for the far cell: a level release from the highest circle (1.0 m) to the
+  // 0.25 m peg top lasts T = sqrt(2 * 0.75 / g) (minus the discrete flight's h/2), and the ring
+  // must cover the tangent sqrt(d^2 - rho^2) >= sqrt(4 - 0.75^2) m in it at rho <= 0.75 m from the
+  // axis: joint 1 would turn at least that speed / 0.75 m, over its 1.4835 rad/s.
+  const double T = std::sqrt(2 * 0.75 / 9.81);
+  const double rate = std::sqrt(4.0 - 0.75 * 0.75) / T / 0.75;
+  EXPECT_GT(rate, 1.4835);
+  EXPECT_EQ(far.results[0].category, "joint velocity limit") << far.results[0].reason;
+}
+
+TEST(ReachMapTest, ResultsDoNotDependOnTheThreadCount) {
+  const LoadedScene loaded = LoadSceneFile(kScenePath);
+  const Scene& scene = loaded.scene;
+  const Eigen::VectorXd q = InitialPositions(scene, loaded.robot);
+  const ReachGrid grid{.distance_min_m = 0.6, .distance_max_m = 1.0, .distance_steps = 3,
+                       .azimuth_min_rad = 80 * kDeg, .azimuth_max_rad = 100 * kDeg, .azimuth_steps = 2};
+  const ReachOptions options = Options(scene, grid, {ThrowStrategy::kCircular, ThrowStrategy::kSampled});
+  const ReachMap one = ComputeReachMap(scene, loaded.robot, q, options, WorkControl{.threads = 1});
+  const ReachMap three = ComputeReachMap(scene, loaded.robot, q, options, WorkControl{.threads = 3});
+  ASSERT_EQ(one.cells.size(), 6u);
+  ASSERT_EQ(three.cells.size(), one.cells.size());
+  int reachable = 0;
+  for (std::size_t i = 0; i < one.cells.size(); ++i) {
+    ASSERT_EQ(one.cells[i].results.size(), 2u);
+    EXPECT_EQ(one.cells[i].p_target_W, three.cells[i].p_target_W);
+    for (std::size_t s = 0; s < 2; ++s) {
+      const ReachResult& a = one.cells[i].results[s];
+      const ReachResult& b = three.cells[i].results[s];
+      EXPECT_EQ(a.reachable, b.reachable) << i << " " << s;
+      EXPECT_EQ(a.category, b.category) << i << " " << s;
+      EXPECT_EQ(a.reason, b.reason) << i << " " << s;
+      if (!std::isnan(a.landing_error_m) || !std::isnan(b.landing_error_m)) {
+        EXPECT_EQ(a.landing_error_m, b.landing_error_m) << i << " " << s;
+      }
+      EXPECT_NE(a.category, "not run");
+      reachable += a.reachable;
+    }
+  }
+  // Not a map where everything fails the same way: some cell is reachable, some is not.
+  EXPECT_GT(reachable, 0);
+  EXPECT_LT(reachable, 12);
+  // Azimuth-major order.
+  EXPECT_NEAR(one.cells[1].distance_m, 0.8, 1e-12);
+  EXPECT_NEAR(one.cells[3].azimuth_rad, 100 * kDeg, 1e-12);
+}
+
+TEST(ReachMapTest, DefaultGridIsCentredOnThePegAndBadGridsAreRefused) {
+  const LoadedScene loaded = LoadSceneFile(kScenePath);
+  const ReachGrid g = DefaultReachGrid(loaded.scene);
+  EXPECT_NEAR(g.azimuth_min_rad, 30 * kDeg, 1e-12);
+  EXPECT_NEAR(g.azimuth_max_rad, 150 * kDeg, 1e-12);
+  EXPECT_EQ(g.distance_min_m, 0.3);
+  EXPECT_EQ(g.distance_max_m, 1.3);
+  EXPECT_NO_THROW(ValidateReachGrid(g));
+  ReachGrid bad = g;
+  bad.distance_min_m = 2.0;
+  EXPECT_THROW(ValidateReachGrid(bad), InputError);
+  bad = g;
+  bad.azimuth_steps = 0;
+  EXPECT_THROW(ValidateReachGrid(bad), InputError);
+  bad = g;
+  bad.distance_min_m = -0.1;
+  EXPECT_THROW(ValidateReachGrid(bad), InputError);
+  bad = g;
+  bad.distance_steps = 1;  // 0.3 != 1.3
+  EXPECT_THROW(ValidateReachGrid(bad), InputError);
+  bad = g;
+  bad.azimuth_max_rad = std::nan("");
+  EXPECT_THROW(ValidateReachGrid(bad), InputError);
+}
+
+TEST(ReachMapTest, ReasonsAreShortenedToCategories) {
+  EXPECT_EQ(ReachReasonCategory("no circular throw about iiwa_joint_1 works (126 candidate releases tried); the "
+                                "nearest: radius 0.75 m needs iiwa_joint_1 at 2.1000 rad/s, over its limit 1.4835 rad/s"),
+            "joint velocity limit");
+  EXPECT_EQ(ReachReasonCategory("no circular throw about iiwa_joint_1 works (1 candidate releases tried); the nearest: "
+                                "radius 0.45 m is not inside the goal's distance 0.3000 m from the axis"),
+            "goal too close");
+  EXPECT_EQ(ReachReasonCategory("no circular throw about iiwa_joint_1 works (3 candidate releases tried); the nearest: "
+                                "the release at radius 0.7 m, height 1 m is out of reach (best IK attempt 0.0100 m, "
+                                "0.0000 rad off)"),
+            "release out of reach");
+  EXPECT_EQ(ReachReasonCategory("sampled throw: no trajectory met every constraint (samples used up): 0 of 0 "
+                                "optimisations succeeded, 150 samples, 150 IK failures, best violation 0.00 %; last "
+                                "failure: release pose unreachable (IK error 0.1 m, 0.2 rad)"),
+            "release out of reach");
+  EXPECT_EQ(ReachReasonCategory("the plan breaks a limit: iiwa_joint_2 acceleration 9.000000 rad/s^2 exceeds its limit "
+                                "8.570000 rad/s^2 at t = 1.0 s (plan with --ignore-limits to keep it anyway)"),
+            "joint acceleration limit");
+  EXPECT_EQ(ReachReasonCategory("something new"), "other");
+}
+
+}  // namespace
+}  // namespace ringtoss
