@@ -132,9 +132,22 @@ Range Padded(const Extent& e, double fraction) {
   return {lo - pad, hi + pad};
 }
 
-Range SnapToTicks(Range r, int target) {
+// The range widened to multiples of its tick step; step_out gets the step.
+Range SnapToTicks(Range r, int target, double& step_out) {
   const double step = NiceStep(r.max - r.min, target);
+  step_out = step;
   return {std::floor(r.min / step + 1e-9) * step, std::ceil(r.max / step - 1e-9) * step};
+}
+
+std::vector<double> TicksWithStep(double min, double max, double step) {
+  std::vector<double> ticks;
+  const long long first = static_cast<long long>(std::ceil(min / step - 1e-9));
+  const long long last = static_cast<long long>(std::floor(max / step + 1e-9));
+  for (long long k = first; k <= last; ++k) {
+    const double t = static_cast<double>(k) * step;
+    ticks.push_back(t == 0.0 ? 0.0 : t);  // no -0
+  }
+  return ticks;
 }
 
 void CheckRange(const Range& r, const char* axis) {
@@ -429,15 +442,7 @@ double NiceStep(double span, int target) {
 }
 
 std::vector<double> NiceTicks(double min, double max, int target) {
-  const double step = NiceStep(max - min, target);
-  std::vector<double> ticks;
-  const long long first = static_cast<long long>(std::ceil(min / step - 1e-9));
-  const long long last = static_cast<long long>(std::floor(max / step + 1e-9));
-  for (long long k = first; k <= last; ++k) {
-    const double t = static_cast<double>(k) * step;
-    ticks.push_back(t == 0.0 ? 0.0 : t);  // no -0
-  }
-  return ticks;
+  return TicksWithStep(min, max, NiceStep(max - min, target));
 }
 
 int TickDecimals(double step) {
@@ -499,6 +504,7 @@ FigureLayout Layout(const Figure& figure) {
     Extent ex, ey;
     DataExtents(panel, ex, ey);
     const int x_target = TickTarget(L.width_px, 90.0), y_target = TickTarget(L.height_px, 55.0);
+    std::optional<double> x_step, y_step;  // the ticks of a snapped range are its own multiples
     if (panel.equal_aspect) {
       Range x = panel.x_range ? *panel.x_range : Padded(ex, 0.05);
       Range y = panel.y_range ? *panel.y_range : Padded(ey, 0.05);
@@ -510,13 +516,24 @@ FigureLayout Layout(const Figure& figure) {
       L.y = {y.min - grow_y, y.max + grow_y};
     } else {
       // x (usually time) is not padded: a series starting at 0 starts at the frame.
-      L.x = panel.x_range ? *panel.x_range : SnapToTicks(Padded(ex, 0.0), x_target);
-      L.y = panel.y_range ? *panel.y_range : SnapToTicks(Padded(ey, 0.04), y_target);
+      double step = 0.0;
+      if (panel.x_range) {
+        L.x = *panel.x_range;
+      } else {
+        L.x = SnapToTicks(Padded(ex, 0.0), x_target, step);
+        x_step = step;
+      }
+      if (panel.y_range) {
+        L.y = *panel.y_range;
+      } else {
+        L.y = SnapToTicks(Padded(ey, 0.04), y_target, step);
+        y_step = step;
+      }
       CheckRange(L.x, "x");
       CheckRange(L.y, "y");
     }
-    L.x_ticks = NiceTicks(L.x.min, L.x.max, x_target);
-    L.y_ticks = NiceTicks(L.y.min, L.y.max, y_target);
+    L.x_ticks = x_step ? TicksWithStep(L.x.min, L.x.max, *x_step) : NiceTicks(L.x.min, L.x.max, x_target);
+    L.y_ticks = y_step ? TicksWithStep(L.y.min, L.y.max, *y_step) : NiceTicks(L.y.min, L.y.max, y_target);
     layout.panels.push_back(std::move(L));
   }
   return layout;

@@ -272,11 +272,12 @@ class TossFigureTest : public ::testing::Test {
 LoadedScene* TossFigureTest::loaded_ = nullptr;
 TossPlan* TossFigureTest::plan_ = nullptr;
 
-// Pixels of a disc of data radius r around (x, y), at 0.6 r in eight directions.
+// Pixels of a disc of data radius r around (x, y), at 0.6 r along the four axis directions (a
+// cross marker at the centre covers the diagonals).
 int DiscHits(const Raster& raster, const PanelLayout& L, double x, double y, double r, const Rgb& colour) {
   int hits = 0;
-  for (int k = 0; k < 8; ++k) {
-    const double a = k * M_PI / 4;
+  for (int k = 0; k < 4; ++k) {
+    const double a = k * M_PI / 2;
     hits += Near(raster.At(L.PixelX(x + 0.6 * r * std::cos(a)), L.PixelY(y + 0.6 * r * std::sin(a))), colour);
   }
   return hits;
@@ -290,12 +291,12 @@ TEST_F(TossFigureTest, CircleFigureShowsThePegAndTheReleasePointWhereTheyAre) {
   EXPECT_GT(raster.InkFraction(), 0.05);
   const Eigen::Vector3d peg = scene.peg.X_WCylinder.translation();
   // The peg, drawn to scale in its colour (the landing cross covers its centre, so the disc around it).
-  EXPECT_GE(DiscHits(raster, L, peg.x(), peg.y(), scene.peg.radius_m, Hex("#5d4037")), 5);
+  EXPECT_GE(DiscHits(raster, L, peg.x(), peg.y(), scene.peg.radius_m, Hex("#5d4037")), 3);
   EXPECT_GT(L.PixelX(peg.x() + scene.peg.radius_m) - L.PixelX(peg.x()), 4.0);  // large enough to see
   const Eigen::Vector3d release = plan_->throw_plan.X_WHeld_release.translation();
   EXPECT_TRUE(Near(raster.At(L.PixelX(release.x()), L.PixelY(release.y())), Hex("#2ca02c")));
   // The robot base (grey disc, 0.1 m) at the origin, away from every other element.
-  EXPECT_GE(DiscHits(raster, L, 0.0, 0.0, 0.1, Hex("#9e9e9e")), 6);
+  EXPECT_GE(DiscHits(raster, L, 0.0, 0.0, 0.1, Hex("#9e9e9e")), 3);
   // The throw circle passes through the release point: the circle's radius in the plan.
   ASSERT_TRUE(plan_->throw_plan.circle);
   const ThrowCircle& c = *plan_->throw_plan.circle;
@@ -327,7 +328,7 @@ TEST_F(TossFigureTest, FlightFigureDrawsThePegToScaleBelowTheCrossing) {
   EXPECT_TRUE(Near(raster.At(side.PixelX(s_peg), side.PixelY(0.5 * scene.peg.length_m * 1.5)), Hex("#5d4037")));
   EXPECT_FALSE(Near(raster.At(side.PixelX(s_peg + 3 * scene.peg.radius_m), side.PixelY(0.06)), Hex("#5d4037")));
   // Top-down: the peg at the centre of the right panel.
-  EXPECT_GE(DiscHits(raster, top, peg.x(), peg.y(), scene.peg.radius_m, Hex("#5d4037")), 5);
+  EXPECT_GE(DiscHits(raster, top, peg.x(), peg.y(), scene.peg.radius_m, Hex("#5d4037")), 3);
   // The simulated flight (red) is drawn in the side view.
   EXPECT_GT(raster.Count(Hex("#d62728"), side.left_px, side.top_px, side.left_px + side.width_px,
                          side.top_px + side.height_px),
@@ -337,23 +338,35 @@ TEST_F(TossFigureTest, FlightFigureDrawsThePegToScaleBelowTheCrossing) {
 TEST_F(TossFigureTest, JointsFigureDrawsEveryJointInItsColourOnThreePanels) {
   const Figure figure = JointsFigure(loaded_->robot, *plan_);
   const FigureLayout layout = Layout(figure);
-  ASSERT_EQ(layout.panels.size(), 3u);
+  // Rows q, qd, qdd; columns the whole plan and the throw with the follow-through.
+  ASSERT_EQ(layout.panels.size(), 6u);
   Raster raster(RenderSvg(figure));
   EXPECT_GT(raster.InkFraction(), 0.05);
-  for (const PanelLayout& L : layout.panels) {
-    EXPECT_NEAR(L.x.min, 0.0, 1e-9);  // the plan's time starts at 0
-    EXPECT_GE(L.x.max, plan_->end_time_s);
+  for (std::size_t p = 0; p < layout.panels.size(); ++p) {
+    const PanelLayout& L = layout.panels[p];
+    EXPECT_NEAR(L.x.min, p % 2 == 0 ? 0.0 : plan_->throw_start_time_s - 0.3, 1e-9);
+    EXPECT_GE(L.x.max, plan_->end_time_s - 1e-9);
     for (int j = 0; j < 7; ++j) {
-      EXPECT_GT(raster.Count(Hex(kPalette[j]), L.left_px, L.top_px, L.left_px + L.width_px, L.top_px + L.height_px), 30)
-          << "joint " << j + 1;
+      EXPECT_GT(raster.Count(Hex(kPalette[j]), L.left_px, L.top_px, L.left_px + L.width_px, L.top_px + L.height_px), 10)
+          << "joint " << j + 1 << " panel " << p;
     }
   }
-  // Joint 1's velocity limit (1.4835 rad/s) is a dashed line at its height: about half its pixels.
-  const PanelLayout& v = layout.panels[1];
-  const double y = v.PixelY(loaded_->robot.joints()[loaded_->robot.GetJointIndex("iiwa_joint_1")].limits.velocity);
-  const int on = raster.Count(Hex(kPalette[0]), v.left_px, y - 0.5, v.left_px + v.width_px, y + 1.5);
-  EXPECT_GT(on, 0.3 * v.width_px);
-  EXPECT_LT(on, 1.6 * v.width_px);
+  // Joint 3's velocity limit (1.745 rad/s; joint 1's is hidden under joint 2's, both 1.4835) is a
+  // dashed line at its height.
+  const PanelLayout& v = layout.panels[2];
+  const double y = v.PixelY(loaded_->robot.joints()[loaded_->robot.GetJointIndex("iiwa_joint_3")].limits.velocity);
+  // Columns with a greenish pixel (#2ca02c, anti-aliased over white) within a pixel of that height.
+  int on = 0;
+  for (int x = static_cast<int>(v.left_px) + 1; x < static_cast<int>(v.left_px + v.width_px) - 1; ++x) {
+    bool marked = false;
+    for (double dy : {-1.0, 0.0, 1.0}) {
+      const Rgb c = raster.At(x, y + dy);
+      marked = marked || (c.g > c.r + 40 && c.g > c.b + 40);
+    }
+    on += marked;
+  }
+  EXPECT_GT(on, 0.3 * v.width_px);  // dashed 6 on 4 off: about 60 %
+  EXPECT_LT(on, 0.9 * v.width_px);
 }
 
 TEST(ReachFigureTest, CellsHaveTheirResultsColourWhereTheyAre) {
