@@ -307,6 +307,37 @@ Figure FlightFigure(const Scene& scene, const TossPlan& plan, const ExecutionRep
   top.x_range = Range{g.x() - 0.3, g.x() + 0.3};
   top.y_range = Range{g.y() - 0.3, g.y() + 0.3};
   figure.panels.push_back(std::move(top));
+
+  // The millimetres the side view cannot show: the parabola against the discrete flight, and the
+  // simulated flight against the plan, over the time since the planned release.
+  Panel& dev = figure.AddPanel("differences from the planned discrete flight", "time since the planned release (s)",
+                               "difference (mm)");
+  dev.legend = LegendPlace::kOutsideRight;
+  const double h = plan.options.time_step_s;
+  const Eigen::Vector3d p0 = t.X_WHeld_release.translation();
+  LineSeries lift{.label = "exact parabola above it (g h t / 2)", .colour = "#000000", .width_px = 1.5,
+                  .dash = Dash::kDashed};
+  for (std::size_t n = 0; n < discrete.size() && n < parabola.size(); ++n) {
+    lift.points.push_back({static_cast<double>(n) * h, 1000.0 * (parabola[n].z() - discrete[n].z())});
+  }
+  dev.lines.push_back(lift);
+  if (plan.predicted.crossing) {
+    dev.references.push_back({.axis = Axis::kX, .value = plan.predicted.crossing->t_s, .label = "planned crossing",
+                               .colour = kPlannedColour, .dash = Dash::kDotted, .width_px = 1.5});
+  }
+  if (execution) {
+    LineSeries off{.label = "simulated flight from the plan (distance)", .colour = kSimulatedColour, .width_px = 1.5};
+    const double t_end_s = plan.predicted.crossing ? plan.predicted.crossing->t_s + 0.05 : 1.0;
+    for (const FlightSample& s : execution->flight) {
+      const double since_s = s.t_s - execution->start_time_s - plan.release_time_s;
+      if (since_s < 0.0 || since_s > t_end_s) continue;
+      const int n = static_cast<int>(std::lround(since_s / h));
+      const Eigen::Vector3d planned_p = DiscreteFlightPosition(p0, t.v_release_W, scene.gravity_W, h, n);
+      off.points.push_back({since_s, 1000.0 * (s.state.X_WB.translation() - planned_p).norm()});
+    }
+    dev.lines.push_back(off);
+  }
+  dev.references.push_back({.axis = Axis::kY, .value = 0.0, .label = "", .colour = "#9e9e9e", .dash = Dash::kSolid});
   return figure;
 }
 

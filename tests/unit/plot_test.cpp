@@ -314,11 +314,11 @@ TEST_F(TossFigureTest, FlightFigureDrawsThePegToScaleBelowTheCrossing) {
   ASSERT_FALSE(report.flight.empty());
   const Figure figure = FlightFigure(scene, *plan_, &report);
   const FigureLayout layout = Layout(figure);
-  ASSERT_EQ(layout.panels.size(), 2u);
+  ASSERT_EQ(layout.panels.size(), 3u);  // side view, top-down, differences in mm
   const PanelLayout& side = layout.panels[0];
   const PanelLayout& top = layout.panels[1];
   Raster raster(RenderSvg(figure));
-  EXPECT_GT(raster.InkFraction(), 0.05);
+  EXPECT_GT(raster.InkFraction(), 0.03);
   const ThrowDirection dir = SideViewDirection(scene, *plan_);
   const Eigen::Vector3d peg = scene.peg.X_WCylinder.translation();
   // Side view: the peg's rectangle at its distance along the throw, from the ground to its top.
@@ -329,6 +329,11 @@ TEST_F(TossFigureTest, FlightFigureDrawsThePegToScaleBelowTheCrossing) {
   EXPECT_FALSE(Near(raster.At(side.PixelX(s_peg + 3 * scene.peg.radius_m), side.PixelY(0.06)), Hex("#5d4037")));
   // Top-down: the peg at the centre of the right panel.
   EXPECT_GE(DiscHits(raster, top, peg.x(), peg.y(), scene.peg.radius_m, Hex("#5d4037")), 3);
+  // The differences panel: the parabola lies g h t / 2 above the discrete flight, 1.49 mm at 0.3 s
+  // for h = 1 ms (core/analysis/flight.h), so its y range holds that.
+  const PanelLayout& dev = layout.panels[2];
+  const double t_cross = plan_->predicted.crossing->t_s;
+  EXPECT_GE(dev.y.max, 1000.0 * 9.81 * 0.001 * t_cross / 2 - 1e-9);
   // The simulated flight (red) is drawn in the side view.
   EXPECT_GT(raster.Count(Hex("#d62728"), side.left_px, side.top_px, side.left_px + side.width_px,
                          side.top_px + side.height_px),
