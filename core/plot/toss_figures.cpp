@@ -327,7 +327,9 @@ Figure FlightFigure(const Scene& scene, const TossPlan& plan, const ExecutionRep
   }
   if (execution) {
     LineSeries off{.label = "simulated flight from the plan (distance)", .colour = kSimulatedColour, .width_px = 1.5};
-    const double t_end_s = plan.predicted.crossing ? plan.predicted.crossing->t_s + 0.05 : 1.0;
+    // Up to the planned crossing: after it the thrown object meets its target, which the plan
+    // does not model (a jump of centimetres would hide the millimetres before it).
+    const double t_end_s = plan.predicted.crossing ? plan.predicted.crossing->t_s : 1.0;
     for (const FlightSample& s : execution->flight) {
       const double since_s = s.t_s - execution->start_time_s - plan.release_time_s;
       if (since_s < 0.0 || since_s > t_end_s) continue;
