@@ -99,6 +99,21 @@ TEST(ReachMapTest, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_NEAR(one.cells[3].azimuth_rad, 100 * kDeg, 1e-12);
 }
 
+// 0.6 m at 30 deg lies 1e-16 m outside the planner's 0.6 m candidate circle: the tangent is 1e-8 m,
+// and the throw would last 1.2e8 s (its limit check then never ended). The circle is now refused
+// and the next one (0.55 m) hits the peg.
+TEST(ReachMapTest, AGoalARoundingErrorOutsideACandidateCircleIsPlannedQuickly) {
+  const LoadedScene loaded = LoadSceneFile(kScenePath);
+  const Scene& scene = loaded.scene;
+  const ReachGrid grid{.distance_min_m = 0.6, .distance_max_m = 0.6, .distance_steps = 1,
+                       .azimuth_min_rad = 30 * kDeg, .azimuth_max_rad = 30 * kDeg, .azimuth_steps = 1};
+  const ReachMap map = ComputeReachMap(scene, loaded.robot, InitialPositions(scene, loaded.robot),
+                                       Options(scene, grid, {ThrowStrategy::kCircular}), WorkControl{.threads = 1});
+  // (Before the fix this test never returned: the planner's own distance to the goal came out
+  // 1e-16 m over 0.6 m here.)
+  EXPECT_TRUE(map.cells[0].results[0].reachable) << map.cells[0].results[0].reason;
+}
+
 TEST(ReachMapTest, DefaultGridIsCentredOnThePegAndBadGridsAreRefused) {
   const LoadedScene loaded = LoadSceneFile(kScenePath);
   const ReachGrid g = DefaultReachGrid(loaded.scene);
