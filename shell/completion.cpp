@@ -104,7 +104,7 @@ Completion Complete(const Session& session, std::string_view line) {
         const auto option = std::find_if(command->options.begin(), command->options.end(),
                                          [&](const OptionSpec& o) { return o.name == before[i]; });
         if (option != command->options.end()) {
-          if (option->takes_value) ++i;
+          if (option->takes_value) i += static_cast<std::size_t>(option->value_count);
           continue;
         }
         ++index;
