@@ -12,6 +12,7 @@ CommandTable BuildCommandTable() {
   RegisterIkCommands(table);
   RegisterPlanCommands(table);
   RegisterSlipCommands(table);
+  RegisterPlotCommands(table);
   return table;
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/analysis/slip_analysis.h"
+#include "core/analysis/reach_map.h"
 #include "core/execution/toss_execution.h"
 #include "core/physics/physics_world.h"
 #include "core/planning/toss_plan.h"
@@ -49,6 +50,8 @@ struct Session {
   std::optional<ExecutionReport> execution;
   // The last `analyze slip` (for `export slip` and plots of the margin over time).
   std::optional<SlipAnalysis> slip;
+  // The last reach map (analyze reach), for plot reach.
+  std::optional<ReachMap> reach;
   // Relative paths in commands resolve against the folder of the file being run (empty: cwd).
   std::filesystem::path base_dir;
   int source_depth = 0;
