@@ -11,6 +11,7 @@ CommandTable BuildCommandTable() {
   RegisterPhysicsCommands(table);
   RegisterIkCommands(table);
   RegisterPlanCommands(table);
+  RegisterExperimentCommands(table);
   return table;
 }
 

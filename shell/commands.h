@@ -13,5 +13,6 @@ void RegisterKinematicsCommands(CommandTable& table);  // fk, jacobian
 void RegisterPhysicsCommands(CommandTable& table);     // step, run, reset, state, contacts, grip, follow, ...
 void RegisterIkCommands(CommandTable& table);          // ik, diffik
 void RegisterPlanCommands(CommandTable& table);        // plan ..., show plan, execute, toss, report, export ...
+void RegisterExperimentCommands(CommandTable& table);  // sweep, trials
 
 }  // namespace ringtoss::shell

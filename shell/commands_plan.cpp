@@ -9,54 +9,19 @@
 #include <sstream>
 
 #include "core/analysis/launch.h"
+#include "core/execution/miss_reason.h"
 #include "core/errors.h"
 #include "core/math/pose.h"
 #include "core/trajectory/trajectory_csv.h"
 #include "shell/commands.h"
 #include "shell/format.h"
+#include "shell/plan_options.h"
 #include "shell/session.h"
 
 namespace ringtoss::shell {
 namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-
-std::vector<OptionSpec> PlanOptionSpecs() {
-  return {{.name = "--strategy", .kind = ArgKind::kChoice, .value_name = "circular|sampled", .choices = {"circular", "sampled"}},
-          {.name = "--joint", .kind = ArgKind::kJoint, .value_name = "NAME"},
-          {.name = "--travel", .kind = ArgKind::kNumber, .value_name = "DEG"},
-          {.name = "--grasp", .kind = ArgKind::kChoice, .value_name = "auto|push|sling", .choices = {"auto", "push", "sling"}},
-          {.name = "--ignore-limits", .takes_value = false}};
-}
-
-const char* const kPlanOptionsHelp =
-    "Options: --strategy circular|sampled (default circular: one joint turns, the study's best;\n"
-    "sampled: the study's Algorithm 1, release positions sampled near the robot and a spline\n"
-    "trajectory optimised with NLopt), --joint NAME (the circular throw's joint, default\n"
-    "iiwa_joint_1), --travel DEG (its angular travel; default as much of its range as is left,\n"
-    "up to half a turn), --grasp auto|push|sling (the gripper behind the ring along the throw, or\n"
-    "ahead of it; auto, the default, plans both and keeps the one whose hand stays further from\n"
-    "the ring's predicted flight), --ignore-limits (keep a plan that breaks a joint limit).";
-
-TossPlanOptions OptionsFromArgs(const Session& session, const Args& args) {
-  TossPlanOptions o;
-  o.time_step_s = session.time_step_overridden ? session.physics_settings.time_step_s
-                                               : session.scene->scene().time_step_s;
-  o.gripper_speed_mps = session.physics_settings.gripper_speed_mps;
-  if (args.has("--strategy")) o.strategy = ParseThrowStrategy(args.word("--strategy"));
-  if (args.has("--joint")) o.circular.joint_name = args.word("--joint");
-  if (args.has("--travel")) {
-    const double travel_deg = args.number("--travel");
-    if (!(travel_deg > 0.0) || travel_deg > 720.0) {
-      throw InputError("--travel must be > 0 and <= 720 deg, got " + Fixed(travel_deg));
-    }
-    o.circular.travel_rad = travel_deg * kRadPerDeg;
-  }
-  if (args.has("--grasp") && args.word("--grasp") != "auto") o.grasp_style = ParseGraspStyle(args.word("--grasp"));
-  o.ignore_limits = args.flag("--ignore-limits");
-  o.circular.ignore_limits = o.ignore_limits;
-  return o;
-}
 
 bool SameScene(const Scene& a, const Scene& b) {
   auto same = [](const Eigen::Isometry3d& x, const Eigen::Isometry3d& y) { return x.isApprox(y, 1e-12); };
@@ -139,32 +104,6 @@ void PrintPlan(std::ostream& out, const TossPlan& p, const RobotModel& robot, Ga
       << "limits: "
       << (p.limit_violation ? "broken: " + DescribeLimitViolation(*p.limit_violation, robot) : std::string("within"))
       << "\n";
-}
-
-// Why a toss missed, or "" when it landed on target (over the peg, or in the ring).
-std::string MissReason(const TossPlan& p, const ExecutionReport& r) {
-  if (r.on_target()) return "";
-  const std::string thrown = ThrownObjectName(r.game);
-  const std::string goal = GoalName(r.game);
-  std::ostringstream why;
-  if (!r.released) {
-    why << "the " << thrown << " never left the fingers";
-  } else if (r.dropped_early) {
-    why << "the " << thrown << " slipped out of the grasp at t = " << Fixed(r.release_time_s)
-        << " s, before the release at " << Fixed(p.release_time_s) << " s";
-  } else if (r.robot_touched_after_release) {
-    why << "the robot (" << r.robot_touch_link << ") touched the " << thrown << " after the release, at t = "
-        << Fixed(r.robot_touch_time_s) << " s";
-  } else if (r.max_slip_m > 0.005) {
-    why << "the " << thrown << " slid " << Fixed(r.max_slip_m) << " m in the grasp before the release";
-  } else if (std::isnan(r.landing_error_m)) {
-    why << "the " << thrown << " never came down through the " << goal << " height";
-  } else {
-    why << "the " << thrown << " crossed the " << goal << " height " << Fixed(r.landing_error_m)
-        << " m from its centre (planned " << Fixed(p.predicted.landing_error_m) << " m)";
-  }
-  why << "; " << r.target_reason();
-  return why.str();
 }
 
 struct ReportEntry {

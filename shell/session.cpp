@@ -14,15 +14,15 @@ PhysicsWorld& Session::RequireWorld() {
   return *world;
 }
 
+WorldSetup Session::CurrentWorldSetup() const {
+  WorldSetup setup{physics_settings, friction_overrides};
+  if (!time_step_overridden && scene) setup.physics.time_step_s = scene->scene().time_step_s;
+  return setup;
+}
+
 void Session::ResetWorld() {
   const SceneState& state = RequireScene();
-  PhysicsSettings settings = physics_settings;
-  if (!time_step_overridden) settings.time_step_s = state.scene().time_step_s;
-  auto fresh = std::make_unique<PhysicsWorld>(state.scene(), state.robot(), state.q(), settings);
-  for (const auto& [body, value] : friction_overrides) {
-    fresh->SetFriction(body, value.friction, value.spinning_m, value.rolling_m);
-  }
-  world = std::move(fresh);
+  world = BuildWorld(state.scene(), state.robot(), state.q(), CurrentWorldSetup());
 }
 
 std::filesystem::path Session::ResolvePath(const std::string& path) const {

@@ -10,7 +10,10 @@
 #include <string>
 
 #include "core/execution/toss_execution.h"
+#include "core/experiments/sweep.h"
+#include "core/experiments/trials.h"
 #include "core/physics/physics_world.h"
+#include "core/physics/world_setup.h"
 #include "core/planning/toss_plan.h"
 #include "core/scene/scene_state.h"
 #include "shell/command_table.h"
@@ -30,10 +33,7 @@ struct Session {
   PhysicsSettings physics_settings;
   bool time_step_overridden = false;
   // `set friction` values, applied again after every rebuild.
-  struct FrictionOverride {
-    double friction;
-    std::optional<double> spinning_m, rolling_m;
-  };
+  using FrictionOverride = ringtoss::FrictionOverride;
   std::map<SceneBody, FrictionOverride> friction_overrides;
   // The planner's results: a grasp (plan grasp), the whole toss (plan throw / plan), the last
   // execution of it. Each remembers the scene and joint positions it was planned from, so a plan
@@ -46,6 +46,10 @@ struct Session {
   std::optional<TossPlan> plan;
   std::optional<Planned> planned_from;
   std::optional<ExecutionReport> execution;
+  // The last `sweep` and `trials` results (complete, or the part done before an interrupt), for
+  // later commands (plot ...) to draw.
+  std::optional<SweepResult> sweep;
+  std::optional<TrialsResult> trials;
   // Relative paths in commands resolve against the folder of the file being run (empty: cwd).
   std::filesystem::path base_dir;
   int source_depth = 0;
@@ -56,6 +60,9 @@ struct Session {
   SceneState& RequireScene();
   // The world, built from the scene if there is none yet. Throws InputError without a scene.
   PhysicsWorld& RequireWorld();
+  // The world settings as they stand: the physics settings with the time step resolved (the
+  // scene's unless the user set one) and the friction overrides.
+  WorldSetup CurrentWorldSetup() const;
   // Rebuilds the world from the scene (time 0, robot at the scene's joint positions).
   void ResetWorld();
   std::filesystem::path ResolvePath(const std::string& path) const;

@@ -1,0 +1,35 @@
+#include "core/execution/miss_reason.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/text/number_text.h"
+
+namespace ringtoss {
+
+std::string MissReason(const TossPlan& p, const ExecutionReport& r) {
+  if (r.on_target()) return "";
+  const std::string thrown = ThrownObjectName(r.game);
+  const std::string goal = std::string(TargetObjectName(r.game)) + "-top";
+  std::ostringstream why;
+  if (!r.released) {
+    why << "the " << thrown << " never left the fingers";
+  } else if (r.dropped_early) {
+    why << "the " << thrown << " slipped out of the grasp at t = " << FixedText(r.release_time_s)
+        << " s, before the release at " << FixedText(p.release_time_s) << " s";
+  } else if (r.robot_touched_after_release) {
+    why << "the robot (" << r.robot_touch_link << ") touched the " << thrown << " after the release, at t = "
+        << FixedText(r.robot_touch_time_s) << " s";
+  } else if (r.max_slip_m > kMissSlipThreshold_m) {
+    why << "the " << thrown << " slid " << FixedText(r.max_slip_m) << " m in the grasp before the release";
+  } else if (std::isnan(r.landing_error_m)) {
+    why << "the " << thrown << " never came down through the " << goal << " height";
+  } else {
+    why << "the " << thrown << " crossed the " << goal << " height " << FixedText(r.landing_error_m)
+        << " m from its centre (planned " << FixedText(p.predicted.landing_error_m) << " m)";
+  }
+  why << "; " << r.target_reason();
+  return why.str();
+}
+
+}  // namespace ringtoss

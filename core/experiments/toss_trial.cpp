@@ -1,0 +1,56 @@
+#include "core/experiments/toss_trial.h"
+
+#include <cmath>
+
+#include "core/errors.h"
+#include "core/execution/miss_reason.h"
+
+namespace ringtoss {
+
+const char* TrialStatusName(TrialStatus status) {
+  switch (status) {
+    case TrialStatus::kRan:
+      return "ran";
+    case TrialStatus::kPlanFailed:
+      return "plan_failed";
+    case TrialStatus::kSimulationFailed:
+      return "simulation_failed";
+  }
+  return "?";
+}
+
+TossTrialResult RunTossTrial(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
+                             const TossTrialSetup& setup) {
+  TossTrialResult result;
+  TossPlan plan;
+  try {
+    plan = PlanToss(scene, robot, q_start, setup.plan);
+  } catch (const PlanError& e) {
+    result.status = TrialStatus::kPlanFailed;
+    result.error = e.what();
+    return result;
+  }
+  result.planned_landing_error_m = plan.predicted.landing_error_m;
+  if (plan.throw_plan.circle) {
+    result.throw_joint_acceleration_rad_s2 = std::abs(plan.throw_plan.circle->joint_acceleration_rad_s2);
+    result.throw_travel_rad = plan.throw_plan.circle->travel_rad;
+  }
+  try {
+    const std::unique_ptr<PhysicsWorld> world = BuildWorld(scene, robot, q_start, setup.world);
+    if (setup.gripper_force_N) world->SetGripperForceLimit(*setup.gripper_force_N);
+    const ExecutionReport report = ExecuteTossPlan(*world, scene, robot, plan, setup.execution);
+    result.landing_error_m = report.landing_error_m;
+    result.on_target = report.on_target();
+    result.max_slip_m = report.max_slip_m;
+    result.max_slip_rotation_rad = report.max_slip_rotation_rad;
+    result.robot_touched_after_release = report.robot_touched_after_release;
+    result.dropped_early = report.dropped_early;
+    result.miss_reason = MissReason(plan, report);
+  } catch (const SimulationError& e) {
+    result.status = TrialStatus::kSimulationFailed;
+    result.error = e.what();
+  }
+  return result;
+}
+
+}  // namespace ringtoss

@@ -1,0 +1,54 @@
+#pragma once
+// One whole toss (plan, then execute) in a world of its own, reduced to the numbers experiments
+// compare: the unit of work of sweeps and trials. It touches nothing shared, so any number of
+// them can run at once on different threads.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "core/execution/toss_execution.h"
+#include "core/model/robot_model.h"
+#include "core/physics/world_setup.h"
+#include "core/planning/toss_plan.h"
+#include "core/scene/scene.h"
+
+namespace ringtoss {
+
+struct TossTrialSetup {
+  WorldSetup world;                       // physics settings (time step as used) and friction overrides
+  std::optional<double> gripper_force_N;  // the fingers' force limit; nullopt: the scene's
+  TossPlanOptions plan;                   // plan.time_step_s should be world.physics.time_step_s
+  ExecutionOptions execution;             // ideal_grasp, landing timeout
+};
+
+enum class TrialStatus {
+  kRan,            // planned and executed
+  kPlanFailed,     // the planner refused (PlanError): error says why
+  kSimulationFailed,  // the world blew up (SimulationError): error says why
+};
+const char* TrialStatusName(TrialStatus status);  // "ran" | "plan_failed" | "simulation_failed"
+
+struct TossTrialResult {
+  TrialStatus status = TrialStatus::kRan;
+  std::string error;  // the PlanError's or SimulationError's message
+  // The plan (when planned).
+  double planned_landing_error_m = 0.0;
+  double throw_joint_acceleration_rad_s2 = 0.0;  // |constant joint acceleration| of a circular throw; 0 otherwise
+  double throw_travel_rad = 0.0;                 // its joint travel; 0 otherwise
+  // The execution (when it ran).
+  double landing_error_m = 0.0;  // NaN when it never came down through the goal's height
+  bool on_target = false;        // over the peg (or in the ring)
+  double max_slip_m = 0.0;
+  double max_slip_rotation_rad = 0.0;
+  bool robot_touched_after_release = false;
+  bool dropped_early = false;
+  std::string miss_reason;  // "" when on target (MissReason)
+};
+
+// Plans the toss from q_start on the scene and executes it in a fresh world. PlanError and
+// SimulationError become the result's status; InputError (bad settings) is thrown.
+TossTrialResult RunTossTrial(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
+                             const TossTrialSetup& setup);
+
+}  // namespace ringtoss

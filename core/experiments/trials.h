@@ -1,0 +1,83 @@
+#pragma once
+// Trials over random scenes: the target (the peg, or the ring in peg_into_ring) placed uniformly
+// at random in a band around the robot base, one toss each, in parallel; the success rate with a
+// 95 % Wilson interval and the landing errors' distribution. The scenes come from one seeded
+// std::mt19937_64 drawn in trial order before any runs, so the numbers do not depend on the
+// thread count.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "core/experiments/parallel_work.h"
+#include "core/experiments/sweep.h"
+#include "core/experiments/toss_trial.h"
+
+namespace ringtoss {
+
+// A sector around the robot base's vertical axis, at the target's own height: uniform by area
+// (the distance's square uniform), the azimuth from world x towards y.
+struct TrialBand {
+  double min_distance_m = 0.0;
+  double max_distance_m = 0.0;
+  double min_azimuth_rad = 0.0;
+  double max_azimuth_rad = 0.0;
+};
+// The band the default planner reaches on the default scenes (measured: README, Experiments).
+TrialBand DefaultTrialBand();
+// Throws InputError for a band that is empty, reversed, not finite or beyond 5 m / a full turn.
+void CheckTrialBand(const TrialBand& band);
+
+inline constexpr std::uint64_t kDefaultTrialSeed = 1;
+inline constexpr long long kMaxTrials = 100000;
+
+// The n target offsets the seed gives (the first n of any longer run with the same seed).
+std::vector<BaseOffset> DrawTrialOffsets(const TrialBand& band, std::uint64_t seed, std::size_t n);
+
+struct TrialRecord {
+  BaseOffset offset;
+  bool done = false;
+  TossTrialResult result;
+};
+
+struct TrialsResult {
+  std::uint64_t seed = kDefaultTrialSeed;
+  TrialBand band;
+  bool ideal_grasp = false;
+  std::vector<TrialRecord> trials;
+  bool cancelled = false;
+};
+
+TrialsResult RunTrials(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
+                       const TossTrialSetup& setup, std::size_t count, std::uint64_t seed, const TrialBand& band,
+                       const WorkControl& control = {});
+
+// The Wilson score interval for k successes in n trials at normal quantile z (1.96: 95 %).
+struct Interval {
+  double lo = 0.0;
+  double hi = 0.0;
+};
+Interval WilsonInterval(std::size_t successes, std::size_t n, double z = 1.959963984540054);
+
+// Landing-error histogram bins (upper edges, m); the last bin is everything above the last edge.
+inline const std::vector<double>& LandingHistogramEdges_m() {
+  static const std::vector<double> kEdges = {0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1};
+  return kEdges;
+}
+
+struct TrialsSummary {
+  std::size_t done = 0;  // trials finished (all of them unless interrupted)
+  std::size_t successes = 0;
+  std::size_t plan_failures = 0;
+  std::size_t simulation_failures = 0;
+  std::size_t misses = 0;  // ran, not on target
+  double success_rate = 0.0;  // successes / done
+  Interval interval;          // 95 % Wilson, of successes / done
+  // Over the trials that ran and came down through the goal's height (`landed` of them).
+  std::size_t landed = 0;
+  double median_m = 0.0, mean_m = 0.0, p90_m = 0.0, max_m = 0.0;  // p90: nearest rank
+  std::vector<std::size_t> histogram;  // LandingHistogramEdges_m().size() + 1 bins
+};
+TrialsSummary Summarize(const TrialsResult& result);
+
+}  // namespace ringtoss

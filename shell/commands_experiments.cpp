@@ -1,0 +1,320 @@
+// sweep, trials: many tosses, each in its own world, in parallel (core/experiments), as tables.
+// Long work: progress on a terminal, Ctrl-C prints what finished (shell/long_work.h).
+
+#include <cmath>
+#include <numbers>
+#include <ostream>
+#include <sstream>
+
+#include "core/errors.h"
+#include "core/experiments/sweep.h"
+#include "core/experiments/trials.h"
+#include "shell/commands.h"
+#include "shell/format.h"
+#include "shell/long_work.h"
+#include "shell/plan_options.h"
+#include "shell/session.h"
+
+namespace ringtoss::shell {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+std::vector<OptionSpec> ExperimentOptionSpecs() {
+  std::vector<OptionSpec> o = PlanOptionSpecs();
+  o.push_back({.name = "--ideal-grasp", .takes_value = false});
+  o.push_back({.name = "--threads", .kind = ArgKind::kInteger, .value_name = "N"});
+  return o;
+}
+
+const char* const kExperimentOptionsHelp =
+    "--ideal-grasp: weld the thrown object to the hand until the release (as 'execute\n"
+    "--ideal-grasp'); --threads N: run on N threads (default: every core; the numbers are the same\n"
+    "for any N). Each toss plans and executes in a world of its own, built like the shell's: the\n"
+    "scene as posed now, 'set timestep', 'set solver ...', 'set control ...' and 'set friction'.\n"
+    "The fingers squeeze with the scene's gripper_force_limit ('set gripper force' changes only the\n"
+    "live world). The plan options are 'plan's:\n";
+
+// The setup the shell's own plan + execute would use.
+TossTrialSetup SetupFromArgs(const Session& session, const Args& args) {
+  TossTrialSetup setup;
+  setup.world = session.CurrentWorldSetup();
+  setup.plan = OptionsFromArgs(session, args);
+  setup.execution.ideal_grasp = args.flag("--ideal-grasp");
+  return setup;
+}
+
+unsigned ThreadsFromArgs(const Args& args) {
+  if (!args.has("--threads")) return 0;
+  const long long n = args.integer("--threads");
+  if (n < 1 || n > 256) throw InputError("--threads must be 1..256, got " + std::to_string(n));
+  return static_cast<unsigned>(n);
+}
+
+std::string TargetKey(Game game) { return game == Game::kPegIntoRing ? "in_ring" : "over_peg"; }
+
+// A table: header names and rows of cells; numbers right-aligned, words left-aligned.
+struct Table {
+  std::vector<std::string> header;
+  std::vector<bool> right;  // per column
+  std::vector<std::vector<std::string>> rows;
+
+  void Print(std::ostream& out) const {
+    std::vector<std::size_t> width(header.size(), 0);
+    for (std::size_t c = 0; c < header.size(); ++c) {
+      width[c] = header[c].size();
+      for (const auto& row : rows) width[c] = std::max(width[c], row[c].size());
+    }
+    auto line = [&](const std::vector<std::string>& cells) {
+      std::string text;
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        const bool last = c + 1 == cells.size();
+        text += last && !right[c] ? cells[c] : Pad(cells[c], width[c], !right[c]);
+        if (!last) text += "  ";
+      }
+      out << text << "\n";
+    };
+    line(header);
+    for (const auto& row : rows) line(row);
+  }
+};
+
+// The cells of one toss: status, planned and landing error, on target, slip, slip turn, touch,
+// throw acceleration, why it missed.
+std::vector<std::string> TrialCells(const TossTrialResult& r) {
+  if (r.status == TrialStatus::kPlanFailed) {
+    return {TrialStatusName(r.status), "-", "-", "-", "-", "-", "-", "-", r.error};
+  }
+  if (r.status == TrialStatus::kSimulationFailed) {
+    return {TrialStatusName(r.status), Fixed(r.planned_landing_error_m), "-", "-", "-", "-", "-",
+            Fixed(r.throw_joint_acceleration_rad_s2, 3), r.error};
+  }
+  return {TrialStatusName(r.status),
+          Fixed(r.planned_landing_error_m),
+          Fixed(r.landing_error_m),
+          r.on_target ? "yes" : "no",
+          Fixed(r.max_slip_m),
+          Fixed(r.max_slip_rotation_rad * kDegPerRad, 3),
+          r.robot_touched_after_release ? "yes" : "no",
+          Fixed(r.throw_joint_acceleration_rad_s2, 3),
+          r.miss_reason.empty() ? "-" : r.miss_reason};
+}
+
+std::vector<std::string> TrialHeader(Game game) {
+  return {"status",     "planned_error_m", "landing_error_m",   TargetKey(game), "max_slip_m",
+          "slip_turn_deg", "robot_touch",  "throw_accel_radps2", "miss_reason"};
+}
+const std::vector<bool> kTrialRight = {false, true, true, false, true, true, false, true, false};
+
+// Says how much finished; at the prompt the command then ends normally, in a script the
+// script stops (a batch run should not go on with half a table as if it were whole).
+void ReportInterrupt(Session& session, const std::string& what, std::size_t done, std::size_t total) {
+  std::ostringstream message;
+  message << what << " interrupted (Ctrl-C): " << done << " of " << total << " done";
+  if (session.interactive) {
+    session.out << "interrupted: " << done << " of " << total << " done\n";
+    return;
+  }
+  throw Error(message.str());
+}
+
+void SweepCommand(CommandContext& c) {
+  Session& session = c.session;
+  const SceneState& state = session.RequireScene();
+  const SweepParameter parameter = ParseSweepParameter(c.args.word("PARAM"));
+  const std::vector<std::string>& words = c.args.words("VALUES");
+  std::vector<SweepValue> values;
+  if (c.args.has("--steps")) {
+    if (words.size() != 2) {
+      throw InputError("with --steps give FROM and TO (two values), got " + std::to_string(words.size()));
+    }
+    const std::vector<SweepValue> ends = ParseSweepValues(parameter, words);
+    values = SweepRange(parameter, ends[0].number, ends[1].number, c.args.integer("--steps"));
+  } else {
+    values = ParseSweepValues(parameter, words);
+  }
+  for (const SweepValue& value : values) CheckSweepValue(parameter, value, state.scene(), state.robot());
+  const TossTrialSetup setup = SetupFromArgs(session, c.args);
+  const unsigned threads = ThreadsFromArgs(c.args);
+
+  const SweepParameterInfo& info = Info(parameter);
+  SweepResult result;
+  bool interrupted = false;
+  {
+    LongWork work(session, std::string("sweep ") + info.name);
+    work.set_threads(threads);
+    result = RunSweep(state.scene(), state.robot(), state.q(), setup, parameter, values, work.control());
+    interrupted = work.interrupted() && result.completed() < values.size();
+  }
+  session.sweep = result;
+
+  std::ostream& out = session.out;
+  out << "sweep.parameter: " << info.name << (*info.unit ? std::string(" (") + info.unit + ")" : std::string()) << "\n"
+      << "sweep.grasp: " << (setup.execution.ideal_grasp ? "ideal" : "real") << "\n"
+      << "sweep.values: " << values.size() << "\n";
+  Table table;
+  table.header = TrialHeader(state.scene().game);
+  table.header.insert(table.header.begin(), info.name);
+  table.right = kTrialRight;
+  table.right.insert(table.right.begin(), parameter != SweepParameter::kProfile);
+  for (const SweepPoint& point : result.points) {
+    if (!point.done) continue;
+    std::vector<std::string> row = TrialCells(point.result);
+    row.insert(row.begin(), SweepValueText(parameter, point.value));
+    table.rows.push_back(std::move(row));
+  }
+  table.Print(out);
+  if (interrupted) ReportInterrupt(session, "sweep", result.completed(), values.size());
+}
+
+void TrialsCommand(CommandContext& c) {
+  Session& session = c.session;
+  const SceneState& state = session.RequireScene();
+  const long long n = c.args.integer("N");
+  if (n < 1 || n > kMaxTrials) throw InputError("N must be 1.." + std::to_string(kMaxTrials) + ", got " + std::to_string(n));
+  std::uint64_t seed = kDefaultTrialSeed;
+  if (c.args.has("--seed")) {
+    const long long s = c.args.integer("--seed");
+    if (s < 0) throw InputError("--seed must be >= 0, got " + std::to_string(s));
+    seed = static_cast<std::uint64_t>(s);
+  }
+  TrialBand band = DefaultTrialBand();
+  if (c.args.has("--min-distance")) band.min_distance_m = c.args.number("--min-distance");
+  if (c.args.has("--max-distance")) band.max_distance_m = c.args.number("--max-distance");
+  if (c.args.has("--min-azimuth")) band.min_azimuth_rad = c.args.number("--min-azimuth") / kDegPerRad;
+  if (c.args.has("--max-azimuth")) band.max_azimuth_rad = c.args.number("--max-azimuth") / kDegPerRad;
+  CheckTrialBand(band);
+  const TossTrialSetup setup = SetupFromArgs(session, c.args);
+  const unsigned threads = ThreadsFromArgs(c.args);
+  const Game game = state.scene().game;
+
+  TrialsResult result;
+  bool interrupted = false;
+  {
+    LongWork work(session, "trials");
+    work.set_threads(threads);
+    result = RunTrials(state.scene(), state.robot(), state.q(), setup, static_cast<std::size_t>(n), seed, band,
+                       work.control());
+    interrupted = work.interrupted() && result.cancelled;
+  }
+  session.trials = result;
+  const TrialsSummary s = Summarize(result);
+
+  std::ostream& out = session.out;
+  out << "trials: " << n << "\n"
+      << "trials.seed: " << seed << "\n"
+      << "trials.target: " << TargetObjectName(game) << "\n"
+      << "trials.band: distance " << Fixed(band.min_distance_m, 3) << " .. " << Fixed(band.max_distance_m, 3)
+      << " m, azimuth " << Fixed(band.min_azimuth_rad * kDegPerRad, 3) << " .. "
+      << Fixed(band.max_azimuth_rad * kDegPerRad, 3) << " deg\n"
+      << "trials.grasp: " << (setup.execution.ideal_grasp ? "ideal" : "real") << "\n";
+  Table table;
+  table.header = TrialHeader(game);
+  table.header.insert(table.header.begin(), {"trial", "distance_m", "azimuth_deg"});
+  table.right = kTrialRight;
+  table.right.insert(table.right.begin(), {true, true, true});
+  for (std::size_t i = 0; i < result.trials.size(); ++i) {
+    const TrialRecord& t = result.trials[i];
+    if (!t.done) continue;
+    std::vector<std::string> row = TrialCells(t.result);
+    row.insert(row.begin(), {std::to_string(i + 1), Fixed(t.offset.distance_m, 4), Fixed(t.offset.azimuth_rad * kDegPerRad, 3)});
+    table.rows.push_back(std::move(row));
+  }
+  table.Print(out);
+  out << "trials.done: " << s.done << "\n"
+      << "successes: " << s.successes << "\n"
+      << "success_rate: " << Fixed(s.success_rate, 4) << "\n"
+      << "success_rate_ci95: " << Fixed(s.interval.lo, 4) << " " << Fixed(s.interval.hi, 4) << " (Wilson)\n"
+      << "misses: " << s.misses << "\n"
+      << "plan_failures: " << s.plan_failures << "\n"
+      << "simulation_failures: " << s.simulation_failures << "\n"
+      << "landing_error.landed: " << s.landed << "\n";
+  if (s.landed > 0) {
+    out << "landing_error.median_m: " << Fixed(s.median_m) << "\n"
+        << "landing_error.mean_m: " << Fixed(s.mean_m) << "\n"
+        << "landing_error.p90_m: " << Fixed(s.p90_m) << "\n"
+        << "landing_error.max_m: " << Fixed(s.max_m) << "\n";
+    const std::vector<double>& edges = LandingHistogramEdges_m();
+    for (std::size_t b = 0; b < s.histogram.size(); ++b) {
+      std::ostringstream bin;
+      bin << "landing_error.histogram: ";
+      const std::string lo = b == 0 ? "0" : Fixed(edges[b - 1] * 1000, 0);
+      if (b < edges.size()) {
+        bin << Pad(lo, 3, false) << " .. " << Pad(Fixed(edges[b] * 1000, 0), 3, false) << " mm";
+      } else {
+        bin << Pad(lo, 3, false) << " mm ..   ";
+      }
+      bin << "  " << Pad(std::to_string(s.histogram[b]), 5, false) << "  " << std::string(s.histogram[b], '#');
+      out << bin.str() << "\n";
+    }
+  }
+  if (interrupted) ReportInterrupt(session, "trials", s.done, static_cast<std::size_t>(n));
+}
+
+std::string SweepParameterHelp() {
+  std::ostringstream text;
+  for (const SweepParameterInfo& info : SweepParameters()) {
+    std::string name = info.name;
+    if (*info.unit) name += std::string(" (") + info.unit + ")";
+    text << "  " << Pad(name, 24) << info.description << "\n";
+  }
+  return text.str();
+}
+
+std::vector<std::string> SweepParameterNames() {
+  std::vector<std::string> names;
+  for (const SweepParameterInfo& info : SweepParameters()) names.push_back(info.name);
+  return names;
+}
+
+}  // namespace
+
+void RegisterExperimentCommands(CommandTable& table) {
+  table.Add({.name = "sweep",
+             .args = {{.name = "PARAM", .kind = ArgKind::kChoice, .choices = SweepParameterNames()},
+                      {.name = "VALUES", .kind = ArgKind::kWord, .repeated = true}},
+             .options = [] {
+               std::vector<OptionSpec> o = ExperimentOptionSpecs();
+               o.push_back({.name = "--steps", .kind = ArgKind::kInteger, .value_name = "N"});
+               return o;
+             }(),
+             .summary = "toss once per value of a parameter: landing error, on target and slip per value",
+             .help = std::string("sweep PARAM V1 V2 ...        the values listed\n"
+                                 "sweep PARAM FROM TO --steps N  N evenly spaced values, FROM and TO included\n"
+                                 "Each value: plan and execute the toss with PARAM set to it (the rest as now),\n"
+                                 "one table row: status (ran, plan_failed, simulation_failed), planned and measured\n"
+                                 "landing error, over_peg (in_ring in game peg_into_ring), max_slip_m and its turn\n"
+                                 "(as 'report'), whether the robot touched the thrown object after the release, the\n"
+                                 "throw's constant joint acceleration, and why it missed (or the plan's error).\n"
+                                 "Parameters:\n") +
+                     SweepParameterHelp() + kExperimentOptionsHelp + kPlanOptionsHelp +
+                     "\nCtrl-C stops after the running values and prints the rows done.",
+             .handler = SweepCommand});
+  table.Add({.name = "trials",
+             .args = {{.name = "N", .kind = ArgKind::kInteger}},
+             .options = [] {
+               std::vector<OptionSpec> o = ExperimentOptionSpecs();
+               o.push_back({.name = "--seed", .kind = ArgKind::kInteger, .value_name = "S"});
+               o.push_back({.name = "--min-distance", .kind = ArgKind::kNumber, .value_name = "M"});
+               o.push_back({.name = "--max-distance", .kind = ArgKind::kNumber, .value_name = "M"});
+               o.push_back({.name = "--min-azimuth", .kind = ArgKind::kNumber, .value_name = "DEG"});
+               o.push_back({.name = "--max-azimuth", .kind = ArgKind::kNumber, .value_name = "DEG"});
+               return o;
+             }(),
+             .summary = "N tosses with the target placed at random: success rate (95 % interval), landing errors",
+             .help = std::string("Places the target (the peg; the ring in game peg_into_ring) uniformly at random\n"
+                                 "(by area) in a sector around the robot base at its own height, N times, and tosses\n"
+                                 "once each: a row per trial (as 'sweep'), then the success rate with its 95 % Wilson\n"
+                                 "interval, misses and plan failures apart, and the landing errors' median, mean,\n"
+                                 "p90 (nearest rank), max and histogram over the trials that came down through the\n"
+                                 "goal's height. --seed S (default 1) seeds the std::mt19937_64 that draws the\n"
+                                 "scenes: the same seed, the same scenes and numbers. The band: --min-distance M\n"
+                                 "--max-distance M (default 0.66 .. 0.75) and --min-azimuth DEG --max-azimuth DEG\n"
+                                 "(from world x towards y about the base; default 30 .. 330), where the default\n"
+                                 "planner reaches on the default scene (README, Experiments).\n") +
+                     kExperimentOptionsHelp + kPlanOptionsHelp +
+                     "\nCtrl-C stops after the running trials and prints the rows and figures of those done.",
+             .handler = TrialsCommand});
+}
+
+}  // namespace ringtoss::shell
