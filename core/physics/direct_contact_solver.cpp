@@ -4,11 +4,25 @@
 
 #include <cmath>
 #include <algorithm>
+#include <mutex>
 
 
 namespace ringtoss {
 namespace {
 constexpr btScalar kSpinningRegularization = 1e-6;
+
+// Bullet's Dantzig LCP (btDantzigLCP.cpp) keeps its error flag in a process-wide variable
+// (s_error, a .bss symbol of libBulletDynamics): worlds solving at once on different threads
+// read and reset each other's flag, so a solve could fail, fall back to Gauss-Seidel, and change
+// the result with the thread count (measured: the same toss 4x on 2 threads, 4 landing errors).
+// One Dantzig solve at a time in the process.
+bool SolveDantzig(btDantzigSolver& solver, const btMatrixXu& A, const btVectorXu& b, btVectorXu& x,
+                  const btVectorXu& lo, const btVectorXu& hi, const btAlignedObjectArray<int>& dependencies,
+                  int iterations) {
+  static std::mutex mutex;
+  std::lock_guard lock(mutex);
+  return solver.solveMLCP(A, b, x, lo, hi, dependencies, iterations);
+}
 }  // namespace
 
 DirectContactSolver::DirectContactSolver(int max_direct_rows)
@@ -211,7 +225,7 @@ bool DirectContactSolver::SolutionIsSound(const btVectorXu& b, const btVectorXu&
 // bound, solve again with the bounds fixed from the last normals, and clamp what remains.
 bool DirectContactSolver::SolveWithFrictionBounds(const btVectorXu& b, btVectorXu& x, int iterations) {
   constexpr int kBoundPasses = 3;
-  if (!dantzig_.solveMLCP(a_, b, x, lo_, hi_, permuted_friction_of_, iterations)) return false;
+  if (!SolveDantzig(dantzig_, a_, b, x, lo_, hi_, permuted_friction_of_, iterations)) return false;
   const int n = b.rows();
   box_lo_.resize(n);
   box_hi_.resize(n);
@@ -231,7 +245,7 @@ bool DirectContactSolver::SolveWithFrictionBounds(const btVectorXu& b, btVectorX
     return off;
   };
   for (int pass = 0; pass < kBoundPasses && off_bounds(); ++pass) {
-    if (!dantzig_.solveMLCP(a_, b, x, box_lo_, box_hi_, no_friction_, iterations)) return false;
+    if (!SolveDantzig(dantzig_, a_, b, x, box_lo_, box_hi_, no_friction_, iterations)) return false;
   }
   if (off_bounds()) {
     for (int i = 0; i < n; ++i) x[i] = std::clamp(x[i], box_lo_[i], box_hi_[i]);
