@@ -125,11 +125,7 @@ void SweepCommand(CommandContext& c) {
   const std::vector<std::string>& words = c.args.words("VALUES");
   std::vector<SweepValue> values;
   if (c.args.has("--steps")) {
-    if (words.size() != 2) {
-      throw InputError("with --steps give FROM and TO (two values), got " + std::to_string(words.size()));
-    }
-    const std::vector<SweepValue> ends = ParseSweepValues(parameter, words);
-    values = SweepRange(parameter, ends[0].number, ends[1].number, c.args.integer("--steps"));
+    values = ParseSweepRange(parameter, words, c.args.integer("--steps"));
   } else {
     values = ParseSweepValues(parameter, words);
   }
@@ -244,7 +240,8 @@ void TrialsCommand(CommandContext& c) {
       } else {
         bin << Pad(lo, 3, false) << " mm ..   ";
       }
-      bin << "  " << Pad(std::to_string(s.histogram[b]), 5, false) << "  " << std::string(s.histogram[b], '#');
+      bin << "  " << Pad(std::to_string(s.histogram[b]), 5, false);
+      if (s.histogram[b] > 0) bin << "  " << std::string(s.histogram[b], '#');
       out << bin.str() << "\n";
     }
   }

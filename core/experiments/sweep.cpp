@@ -185,6 +185,18 @@ std::vector<SweepValue> SweepRange(SweepParameter parameter, double from, double
   return values;
 }
 
+std::vector<SweepValue> ParseSweepRange(SweepParameter parameter, const std::vector<std::string>& words,
+                                        long long steps) {
+  if (parameter == SweepParameter::kProfile) {
+    throw InputError("profile takes names (round flat dented), not FROM TO --steps N");
+  }
+  if (words.size() != 2) {
+    throw InputError("with --steps give FROM and TO (two values), got " + std::to_string(words.size()));
+  }
+  const std::vector<SweepValue> ends = ParseSweepValues(parameter, words);
+  return SweepRange(parameter, ends[0].number, ends[1].number, steps);
+}
+
 void CheckSweepValue(SweepParameter parameter, const SweepValue& value, const Scene& scene, const RobotModel& robot) {
   if (!IsTargetParameter(parameter, scene.game)) {
     throw InputError(std::string(Info(parameter).name) + " moves the " +
@@ -292,8 +304,11 @@ BaseOffset OffsetFromBase(const Scene& scene, const Eigen::Vector3d& p_W) {
 
 Eigen::Vector3d PointAtOffset(const Scene& scene, const Eigen::Vector3d& p_W, const BaseOffset& offset) {
   const Eigen::Vector3d base = scene.robot.X_WBase.translation();
-  return {base.x() + offset.distance_m * std::cos(offset.azimuth_rad),
-          base.y() + offset.distance_m * std::sin(offset.azimuth_rad), p_W.z()};
+  // cos(pi/2) is 6e-17, not 0: snap such roundoff so that a target put back at its own azimuth
+  // (e.g. 90 deg) lands exactly where it was (a toss is that sensitive: README, Experiments).
+  auto snap = [](double v) { return std::abs(v) < 1e-15 ? 0.0 : v; };
+  return {base.x() + offset.distance_m * snap(std::cos(offset.azimuth_rad)),
+          base.y() + offset.distance_m * snap(std::sin(offset.azimuth_rad)), p_W.z()};
 }
 
 Eigen::Vector3d TargetPosition(const Scene& scene) {

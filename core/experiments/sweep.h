@@ -51,6 +51,9 @@ std::vector<SweepValue> ParseSweepValues(SweepParameter parameter, const std::ve
 // non-numeric parameter, steps < 2 or > kMaxSweepValues, or an end out of range.
 std::vector<SweepValue> SweepRange(SweepParameter parameter, double from, double to, long long steps);
 inline constexpr long long kMaxSweepValues = 1000;
+// SweepRange from the words FROM TO: throws InputError for a profile, for other than two words,
+// or for words that are not values of the parameter.
+std::vector<SweepValue> ParseSweepRange(SweepParameter parameter, const std::vector<std::string>& words, long long steps);
 
 // Checks a value against the parameter's range for this scene and robot (grip force up to the
 // fingers' effort limit; the peg and ring parameters only in the game where that body is the

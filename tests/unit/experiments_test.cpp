@@ -103,6 +103,11 @@ TEST(SweepValuesTest, BadValuesNameWhatAndWhere) {
   EXPECT_NE(ErrorOf([] { SweepRange(SweepParameter::kProfile, 0, 1, 3); }).find("profile takes names"),
             std::string::npos);
   EXPECT_NE(ErrorOf([] { SweepRange(SweepParameter::kFriction, -1, 1, 3); }).find("FROM: "), std::string::npos);
+  EXPECT_NE(ErrorOf([] { ParseSweepRange(SweepParameter::kProfile, {"0", "1"}, 2); }).find("profile takes names"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { ParseSweepRange(SweepParameter::kFriction, {"0", "1", "2"}, 3); }).find("two values"),
+            std::string::npos);
+  EXPECT_EQ(ParseSweepRange(SweepParameter::kFriction, {"0", "1"}, 3)[1].number, 0.5);
 }
 
 TEST(SweepValuesTest, SceneChecks) {
