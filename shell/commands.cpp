@@ -13,6 +13,7 @@ CommandTable BuildCommandTable() {
   RegisterPlanCommands(table);
   RegisterSlipCommands(table);
   RegisterPlotCommands(table);
+  RegisterExperimentCommands(table);
   return table;
 }
 
