@@ -102,26 +102,22 @@ void DirectContactSolver::KeepOnePointPerPinchingLink(btPersistentManifold** man
       }
     }
     if (!pinched || !line_contact) continue;
-    // This (body, link) pair's deepest point over all its manifolds; every other point goes.
-    btPersistentManifold* deepest_manifold = nullptr;
-    int deepest = -1;
+    // Each of the pair's manifolds (one per piece of the body touching the link) keeps its deepest
+    // point. Not one point for the whole pair: where a pad spans two pieces, the deepest point
+    // jumps between them from step to step, differently on the two pads, and the squeeze becomes
+    // a couple (at friction 0.3 the ring turned 90 degrees in the lift).
     for (const Touch& u : touches) {
       if (u.body != t.body || u.link != t.link) continue;
-      for (int p = 0; p < u.manifold->getNumContacts(); ++p) {
-        if (!deepest_manifold ||
-            u.manifold->getContactPoint(p).getDistance() < deepest_manifold->getContactPoint(deepest).getDistance()) {
-          deepest_manifold = u.manifold;
-          deepest = p;
-        }
+      btPersistentManifold* manifold = u.manifold;
+      int deepest = 0;
+      for (int p = 1; p < manifold->getNumContacts(); ++p) {
+        if (manifold->getContactPoint(p).getDistance() < manifold->getContactPoint(deepest).getDistance()) deepest = p;
       }
-    }
-    for (const Touch& u : touches) {
-      if (u.body != t.body || u.link != t.link) continue;
-      for (int p = u.manifold->getNumContacts() - 1; p >= 0; --p) {
-        if (u.manifold == deepest_manifold && p == deepest) continue;
+      for (int p = manifold->getNumContacts() - 1; p >= 0; --p) {
+        if (p == deepest) continue;
         // removeContactPoint moves the last point into p: follow the kept one if it was last.
-        if (u.manifold == deepest_manifold && deepest == u.manifold->getNumContacts() - 1) deepest = p;
-        u.manifold->removeContactPoint(p);
+        if (deepest == manifold->getNumContacts() - 1) deepest = p;
+        manifold->removeContactPoint(p);
       }
     }
   }

@@ -71,12 +71,12 @@ class DirectContactSolver : public btMultiBodyMLCPConstraintSolver {
     btVector3 delta_linear{0, 0, 0}, delta_angular{0, 0, 0};
   };
   // A body pinched between two links of a multibody (normals opposed) along a line (a capsule or
-  // a cylinder against a pad) keeps, per link, only its deepest contact point. Bullet's persistent
-  // manifolds sample a line contact with 1-4 points per piece that wander along it as the hand
-  // moves (17 rows instead of 9 in a held swing; 3x the instructions), and their spread held the
-  // opening fingers on the inverted game's peg for 0.2 s. One point per pad with the pad's
-  // torsional friction carries the same loads: the two antipodal points resist every moment but
-  // the twist about the squeeze axis, and the spinning friction resists that.
+  // a cylinder against a pad) keeps one contact point per manifold (per piece and link), its
+  // deepest. Bullet's persistent manifolds sample a line contact with up to 4 points that wander
+  // along it as the hand moves (17 rows instead of 9 in a held swing; 3x the instructions), and
+  // their spread held the opening fingers on the inverted game's peg for 0.2 s. One point per
+  // piece with the pad's torsional friction carries the same loads: antipodal points resist
+  // every moment but the twist about the squeeze axis, and the spinning friction resists that.
   static void KeepOnePointPerPinchingLink(btPersistentManifold** manifolds, int count);
   // direct_contact_rows.cpp: the rows of one manifold, as Bullet 3.24 builds them.
   enum class RowKind { kNormal, kFriction, kSpinning };
