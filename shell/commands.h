@@ -14,7 +14,7 @@ void RegisterPhysicsCommands(CommandTable& table);     // step, run, reset, stat
 void RegisterIkCommands(CommandTable& table);          // ik, diffik
 void RegisterPlanCommands(CommandTable& table);        // plan ..., show plan, execute, toss, report, export ...
 void RegisterSlipCommands(CommandTable& table);        // analyze slip, export slip
-void RegisterPlotCommands(CommandTable& table);        // plot circle|flight|joints|reach, analyze reach
+void RegisterPlotCommands(CommandTable& table);        // plot circle|flight|joints|reach|slip|sweep|trials, analyze reach
 void RegisterExperimentCommands(CommandTable& table);  // sweep, trials
 
 }  // namespace ringtoss::shell

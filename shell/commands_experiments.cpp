@@ -106,18 +106,6 @@ std::vector<std::string> TrialHeader(Game game) {
 }
 const std::vector<bool> kTrialRight = {false, true, true, false, true, true, false, true, false};
 
-// Says how much finished; at the prompt the command then ends normally, in a script the
-// script stops (a batch run should not go on with half a table as if it were whole).
-void ReportInterrupt(Session& session, const std::string& what, std::size_t done, std::size_t total) {
-  std::ostringstream message;
-  message << what << " interrupted (Ctrl-C): " << done << " of " << total << " done";
-  if (session.interactive) {
-    session.out << "interrupted: " << done << " of " << total << " done\n";
-    return;
-  }
-  throw Error(message.str());
-}
-
 void SweepCommand(CommandContext& c) {
   Session& session = c.session;
   const SceneState& state = session.RequireScene();

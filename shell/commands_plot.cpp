@@ -1,5 +1,5 @@
-// plot circle|flight|joints|reach FILE.svg, analyze reach. The figures are built in core/plot and
-// written as SVG; the commands print one line saying what was written.
+// plot circle|flight|joints|reach|slip|sweep|trials FILE.svg, analyze reach. The figures are built in
+// core/plot and written as SVG; the commands print one line saying what was written.
 
 #include <algorithm>
 #include <cmath>
@@ -12,11 +12,13 @@
 #include "core/analysis/reach_map.h"
 #include "core/errors.h"
 #include "core/plot/chart.h"
+#include "core/plot/experiment_figures.h"
 #include "core/plot/reach_figure.h"
 #include "core/plot/toss_figures.h"
 #include "shell/commands.h"
 #include "shell/current_plan.h"
 #include "shell/format.h"
+#include "shell/long_work.h"
 #include "shell/session.h"
 
 namespace ringtoss::shell {
@@ -65,6 +67,26 @@ void PlotJointsCommand(CommandContext& c) {
   WriteFigure(c.session, "joints", file, plot::JointsFigure(c.session.scene->robot(), plan));
 }
 
+void PlotSlipCommand(CommandContext& c) {
+  const std::string& file = SvgFile(c.args);
+  if (!c.session.slip) throw InputError("no slip analysis yet: run 'analyze slip' first");
+  const ExecutionReport* execution = c.session.execution ? &*c.session.execution : nullptr;
+  WriteFigure(c.session, "slip", file, plot::SlipFigure(*c.session.slip, execution));
+}
+
+void PlotSweepCommand(CommandContext& c) {
+  const std::string& file = SvgFile(c.args);
+  if (!c.session.sweep) throw InputError("no sweep yet: run 'sweep' first");
+  WriteFigure(c.session, "sweep", file, plot::SweepFigure(*c.session.sweep));
+}
+
+void PlotTrialsCommand(CommandContext& c) {
+  const std::string& file = SvgFile(c.args);
+  const SceneState& state = c.session.RequireScene();
+  if (!c.session.trials) throw InputError("no trials yet: run 'trials' first");
+  WriteFigure(c.session, "trials", file, plot::TrialsFigure(state.scene(), *c.session.trials));
+}
+
 void PlotReachCommand(CommandContext& c) {
   const std::string& file = SvgFile(c.args);
   const SceneState& state = c.session.RequireScene();
@@ -106,17 +128,22 @@ void AnalyzeReachCommand(CommandContext& c) {
   } else {
     options.strategies = {ParseThrowStrategy(strategy)};
   }
-  WorkControl control;
+  unsigned threads = 0;  // every core
   if (c.args.has("--threads")) {
-    const long long threads = c.args.integer("--threads");
-    if (threads < 1 || threads > 256) throw InputError("--threads must be 1 to 256, got " + std::to_string(threads));
-    control.threads = static_cast<unsigned>(threads);
+    const long long n = c.args.integer("--threads");
+    if (n < 1 || n > 256) throw InputError("--threads must be 1 to 256, got " + std::to_string(n));
+    threads = static_cast<unsigned>(n);
   }
   options.plan.time_step_s = c.session.time_step_overridden ? c.session.physics_settings.time_step_s : scene.time_step_s;
   options.plan.gripper_speed_mps = c.session.physics_settings.gripper_speed_mps;
   options.plan.sampled = ReachSampledOptions();
 
-  ReachMap map = ComputeReachMap(scene, state.robot(), state.q(), options, control);
+  ReachMap map;
+  {
+    LongWork work(c.session, "analyze reach");
+    work.set_threads(threads);
+    map = ComputeReachMap(scene, state.robot(), state.q(), options, work.control());
+  }
   std::ostream& out = c.session.out;
   const ReachGrid& g = map.grid;
   out << "reach.grid: distance " << Fixed(g.distance_min_m, 3) << " " << Fixed(g.distance_max_m, 3) << " m, "
@@ -197,7 +224,12 @@ void AnalyzeReachCommand(CommandContext& c) {
     out << " at azimuth " << Deg(nearest_azimuth) << " deg\n";
   }
   if (map.cancelled) out << "reach.cancelled: yes (cells not run say 'not run')\n";
+  const bool interrupted = map.cancelled;
+  const std::size_t cells = map.cells.size();
+  std::size_t run = 0;
+  for (const ReachCell& cell : map.cells) run += cell.results.empty() || cell.results[0].category != "not run";
   c.session.reach = std::move(map);
+  if (interrupted) ReportInterrupt(c.session, "analyze reach", run, cells);
 }
 
 }  // namespace
@@ -235,6 +267,29 @@ void RegisterPlotCommands(CommandTable& table) {
                      "strategy hits a peg there, else coloured by why not; the robot base, the platform and\n"
                      "the scene's peg. FILE must end in .svg.",
              .handler = PlotReachCommand});
+  table.Add({.name = "plot slip",
+             .args = file,
+             .summary = "draw the last slip analysis (margin, each component, the simulated slip) as SVG",
+             .help = "Three panels over plan time: the margin of 'analyze slip' (slip predicted below 0; where no\n"
+                     "capacity meets a demand the margin is -inf, shaded), each component's demand over\n"
+                     "capacity (sliding, torsion, tilt, squeeze), and after 'execute' (or analyze slip\n"
+                     "--execute) the ring's displacement and turn against the hand in the simulation.\n"
+                     "FILE must end in .svg.",
+             .handler = PlotSlipCommand});
+  table.Add({.name = "plot sweep",
+             .args = file,
+             .summary = "draw the last sweep (landing error and slip per value) as SVG",
+             .help = "Two panels against the swept value: the landing error (on target and missed apart, the\n"
+                     "values not planned or not run at 0), and the largest slip (mm) and turn (deg) in the\n"
+                     "grasp. A profile sweep puts the profiles side by side. FILE must end in .svg.",
+             .handler = PlotSweepCommand});
+  table.Add({.name = "plot trials",
+             .args = file,
+             .summary = "draw the last trials (targets by outcome, landing-error histogram) as SVG",
+             .help = "Left, from above: the robot base, the band the targets were drawn from, every target\n"
+                     "coloured by its outcome. Right: how many landings fell in each landing-error bin\n"
+                     "(those of 'trials'). FILE must end in .svg.",
+             .handler = PlotTrialsCommand});
   table.Add({.name = "analyze reach",
              .options = {{.name = "--strategy", .kind = ArgKind::kChoice, .value_name = "circular|sampled|both",
                           .choices = {"circular", "sampled", "both"}},

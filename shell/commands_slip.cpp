@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <fstream>
 #include <ostream>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "core/analysis/slip_analysis.h"
 #include "core/errors.h"
 #include "shell/commands.h"
+#include "shell/current_plan.h"
 #include "shell/format.h"
 #include "shell/session.h"
 
@@ -18,23 +20,7 @@ namespace {
 
 // A simulated slip this large (or this turn) counts as the ring having slipped.
 constexpr double kSimSlip_m = 0.001;
-constexpr double kSimSlip_rad = 1.0 * 3.14159265358979323846 / 180.0;
-
-// The plan, if made from the scene and joints as they are now (as in commands_plan.cpp).
-const TossPlan& RequireCurrentPlan(Session& session) {
-  const SceneState& state = session.RequireScene();
-  if (!session.plan) throw InputError("no plan yet: run 'plan' (or 'plan grasp' and 'plan throw') first");
-  const Scene& a = session.planned_from ? session.planned_from->scene : state.scene();
-  const Scene& b = state.scene();
-  auto same = [](const Eigen::Isometry3d& x, const Eigen::Isometry3d& y) { return x.isApprox(y, 1e-12); };
-  const bool same_scene = same(a.ring.X_WRing, b.ring.X_WRing) && same(a.peg.X_WCylinder, b.peg.X_WCylinder) &&
-                          same(a.platform.X_WBox, b.platform.X_WBox) && same(a.robot.X_WBase, b.robot.X_WBase) &&
-                          a.source_path == b.source_path;
-  if (!session.planned_from || !same_scene || !session.planned_from->q.isApprox(state.q(), 0.0)) {
-    throw InputError("the scene or the joints changed since the plan was made: plan again");
-  }
-  return *session.plan;
-}
+constexpr double kSimSlip_rad = std::numbers::pi / 180.0;
 
 // The execution's slip sample at or just before plan time t (nullptr without one).
 const GraspSlipSample* SimSlipAt(const ExecutionReport* run, double t_s) {

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "core/errors.h"
 #include "shell/format.h"
 
 namespace ringtoss::shell {
@@ -52,6 +53,16 @@ void LongWork::ShowProgress(std::size_t done, std::size_t total) {
   if (width < shown_width_) text += std::string(shown_width_ - width, ' ');
   shown_width_ = std::max(shown_width_, width);
   *progress_ << '\r' << text << std::flush;
+}
+
+void ReportInterrupt(Session& session, const std::string& what, std::size_t done, std::size_t total) {
+  std::ostringstream message;
+  message << what << " interrupted (Ctrl-C): " << done << " of " << total << " done";
+  if (session.interactive) {
+    session.out << "interrupted: " << done << " of " << total << " done\n";
+    return;
+  }
+  throw Error(message.str());
 }
 
 }  // namespace ringtoss::shell

@@ -49,4 +49,9 @@ class LongWork {
   struct sigaction previous_action_ = {};
 };
 
+// After an interrupted LongWork: at the prompt, prints "interrupted: DONE of TOTAL done" (the
+// command then ends normally, with the rows it has); in a script, throws Error so that the script
+// stops (a batch run should not go on with half a table as if it were whole).
+void ReportInterrupt(Session& session, const std::string& what, std::size_t done, std::size_t total);
+
 }  // namespace ringtoss::shell

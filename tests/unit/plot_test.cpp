@@ -15,10 +15,12 @@
 #include <memory>
 #include <random>
 #include <set>
+#include <tuple>
 
 #include "core/errors.h"
 #include "core/execution/toss_execution.h"
 #include "core/plot/chart.h"
+#include "core/plot/experiment_figures.h"
 #include "core/plot/reach_figure.h"
 #include "core/plot/toss_figures.h"
 #include "core/scene/scene_loader.h"
@@ -401,6 +403,84 @@ TEST(ReachFigureTest, CellsHaveTheirResultsColourWhereTheyAre) {
         << c.distance_m << " " << c.azimuth_rad;
   }
   EXPECT_NE(ReachCategoryColour("ok"), ReachCategoryColour("joint velocity limit"));
+}
+
+// Count of pixels near `colour` within r px of a data point of a panel.
+int HitsNear(const Raster& raster, const PanelLayout& L, double x, double y, double r_px, const Rgb& colour) {
+  return raster.Count(colour, L.PixelX(x) - r_px, L.PixelY(y) - r_px, L.PixelX(x) + r_px, L.PixelY(y) + r_px);
+}
+
+TEST(ExperimentFigureTest, SweepMarksEachValueWhereItsLandingErrorIs) {
+  SweepResult sweep;
+  sweep.parameter = SweepParameter::kFriction;
+  for (const auto& [mu, error_m, on] : {std::tuple{0.3, 0.050, false}, {1.0, 0.001, true}, {10.0, 0.004, true}}) {
+    SweepPoint p;
+    p.value.number = mu;
+    p.done = true;
+    p.result.landing_error_m = error_m;
+    p.result.on_target = on;
+    p.result.max_slip_m = error_m / 2;
+    sweep.points.push_back(p);
+  }
+  const Figure figure = SweepFigure(sweep);
+  ASSERT_EQ(figure.panels.size(), 2u);
+  const PanelLayout L = Layout(figure).panels[0];
+  Raster raster(RenderSvg(figure));
+  EXPECT_GT(raster.InkFraction(), 0.01);
+  EXPECT_GT(HitsNear(raster, L, 1.0, 1.0, 3, Hex("#2ca02c")), 4);    // on target, green
+  EXPECT_GT(HitsNear(raster, L, 0.3, 50.0, 4, Hex("#d62728")), 4);   // missed, red
+  EXPECT_EQ(HitsNear(raster, L, 0.3, 50.0, 4, Hex("#2ca02c")), 0);
+}
+
+TEST(ExperimentFigureTest, TrialsPutEachTargetAtItsPlaceAndCountTheHistogram) {
+  const LoadedScene loaded = LoadSceneFile(kScenePath);
+  TrialsResult trials;
+  trials.band = DefaultTrialBand();
+  const Eigen::Vector3d base = loaded.scene.robot.X_WBase.translation();
+  for (int k = 0; k < 3; ++k) {
+    TrialRecord t;
+    t.offset = {.distance_m = 0.7, .azimuth_rad = 1.0 + k};
+    t.done = true;
+    t.result.on_target = k != 2;
+    t.result.landing_error_m = k == 2 ? 0.2 : 0.0005;
+    trials.trials.push_back(t);
+  }
+  const Figure figure = TrialsFigure(loaded.scene, trials);
+  const FigureLayout layout = Layout(figure);
+  Raster raster(RenderSvg(figure));
+  for (const TrialRecord& t : trials.trials) {
+    const double x = base.x() + 0.7 * std::cos(t.offset.azimuth_rad), y = base.y() + 0.7 * std::sin(t.offset.azimuth_rad);
+    EXPECT_GT(HitsNear(raster, layout.panels[0], x, y, 4, Hex(t.result.on_target ? "#2ca02c" : "#d62728")), 4);
+  }
+  // Two landings below 1 mm (bin 0), one above 100 mm (the last bin): bars of height 2 and 1.
+  const PanelLayout& H = layout.panels[1];
+  EXPECT_GT(HitsNear(raster, H, 0.0, 1.0, 3, Hex("#1f77b4")), 4);
+  EXPECT_GT(HitsNear(raster, H, double(LandingHistogramEdges_m().size()), 0.5, 3, Hex("#1f77b4")), 4);
+  EXPECT_EQ(HitsNear(raster, H, 3.0, 0.5, 3, Hex("#1f77b4")), 0);
+}
+
+TEST(ExperimentFigureTest, SlipMarginLineAndNoCapacityStretch) {
+  SlipAnalysis a;
+  for (int i = 0; i <= 100; ++i) {
+    SlipSample s;
+    s.t_s = 0.01 * i;
+    s.margin = i < 50 ? 0.5 : -INFINITY;
+    s.tilt = 0.5;
+    a.samples.push_back(s);
+  }
+  a.onset_time_s = 0.5;
+  ExecutionReport execution;
+  for (int i = 0; i <= 100; ++i) execution.grasp_slip.push_back({.t_s = 0.01 * i, .slip_m = 1e-5 * i, .slip_rotation_rad = 0});
+  const Figure figure = SlipFigure(a, &execution);
+  ASSERT_EQ(figure.panels.size(), 3u);
+  const PanelLayout L = Layout(figure).panels[0];
+  Raster raster(RenderSvg(figure));
+  EXPECT_GT(HitsNear(raster, L, 0.25, 0.5, 2, Hex(kPalette[0])), 2);  // the finite margin's line
+  // The -inf stretch is shaded red from the onset on: a pink pixel in its middle, none before.
+  const Rgb shade = raster.At(L.PixelX(0.75), L.PixelY(0.25));
+  EXPECT_TRUE(shade.r > 220 && shade.g < 220 && shade.b < 220) << shade.r << " " << shade.g << " " << shade.b;
+  const Rgb clear = raster.At(L.PixelX(0.43), L.PixelY(0.31));  // right of the legend (bottom left)
+  EXPECT_TRUE(clear.r > 240 && clear.g > 240 && clear.b > 240);
 }
 
 }  // namespace
