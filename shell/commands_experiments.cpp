@@ -44,12 +44,6 @@ TossTrialSetup SetupFromArgs(const Session& session, const Args& args) {
   return setup;
 }
 
-unsigned ThreadsFromArgs(const Args& args) {
-  if (!args.has("--threads")) return 0;
-  const long long n = args.integer("--threads");
-  if (n < 1 || n > 256) throw InputError("--threads must be 1..256, got " + std::to_string(n));
-  return static_cast<unsigned>(n);
-}
 
 std::string TargetKey(Game game) { return game == Game::kPegIntoRing ? "in_ring" : "over_peg"; }
 

@@ -128,12 +128,7 @@ void AnalyzeReachCommand(CommandContext& c) {
   } else {
     options.strategies = {ParseThrowStrategy(strategy)};
   }
-  unsigned threads = 0;  // every core
-  if (c.args.has("--threads")) {
-    const long long n = c.args.integer("--threads");
-    if (n < 1 || n > 256) throw InputError("--threads must be 1 to 256, got " + std::to_string(n));
-    threads = static_cast<unsigned>(n);
-  }
+  const unsigned threads = ThreadsFromArgs(c.args);
   options.plan.time_step_s = c.session.time_step_overridden ? c.session.physics_settings.time_step_s : scene.time_step_s;
   options.plan.gripper_speed_mps = c.session.physics_settings.gripper_speed_mps;
   options.plan.sampled = ReachSampledOptions();

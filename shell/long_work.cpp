@@ -55,6 +55,13 @@ void LongWork::ShowProgress(std::size_t done, std::size_t total) {
   *progress_ << '\r' << text << std::flush;
 }
 
+unsigned ThreadsFromArgs(const Args& args) {
+  if (!args.has("--threads")) return 0;
+  const long long n = args.integer("--threads");
+  if (n < 1 || n > 256) throw InputError("--threads must be 1..256, got " + std::to_string(n));
+  return static_cast<unsigned>(n);
+}
+
 void ReportInterrupt(Session& session, const std::string& what, std::size_t done, std::size_t total) {
   std::ostringstream message;
   message << what << " interrupted (Ctrl-C): " << done << " of " << total << " done";

@@ -49,6 +49,9 @@ class LongWork {
   struct sigaction previous_action_ = {};
 };
 
+// The --threads N option of a long command: 0 (every core) when absent; InputError unless 1..256.
+unsigned ThreadsFromArgs(const Args& args);
+
 // After an interrupted LongWork: at the prompt, prints "interrupted: DONE of TOTAL done" (the
 // command then ends normally, with the rows it has); in a script, throws Error so that the script
 // stops (a batch run should not go on with half a table as if it were whole).
