@@ -26,6 +26,11 @@ void Load(CommandContext& c) {
   c.session.scene = std::move(loaded);
   c.session.world.reset();  // rebuilt from the new scene on first use
   c.session.friction_overrides.clear();
+  // Results drawn against the old scene's bodies (plot slip|sweep|trials|reach) go with it.
+  c.session.slip.reset();
+  c.session.reach.reset();
+  c.session.sweep.reset();
+  c.session.trials.reset();
   const SceneState& scene = *c.session.scene;
   c.session.out << "loaded " << path.string() << ": robot " << scene.robot().name() << " ("
                 << scene.robot().num_positions() << " joint positions), ring "
