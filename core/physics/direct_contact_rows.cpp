@@ -276,8 +276,7 @@ void DirectContactSolver::CheckOwnRows(btPersistentManifold** manifolds, int cou
         difference(x, y);
       }
       // The friction rows name their normal row, the normal rows their first friction row.
-      const int frictions_before = normal_rows ? frictions : normals;
-      const int index_b = normal_rows ? b.m_frictionIndex - frictions_before : b.m_frictionIndex - normals;
+      const int index_b = b.m_frictionIndex - (normal_rows ? frictions : normals);
       if (a.m_frictionIndex != index_b || a.m_solverBodyIdA != b.m_solverBodyIdA ||
           a.m_solverBodyIdB != b.m_solverBodyIdB || a.m_multiBodyA != b.m_multiBodyA ||
           a.m_multiBodyB != b.m_multiBodyB || (a.m_multiBodyA && a.m_linkA != b.m_linkA) ||

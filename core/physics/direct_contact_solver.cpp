@@ -84,7 +84,6 @@ void DirectContactSolver::KeepOnePointPerPinchingLink(btPersistentManifold** man
   }
   constexpr btScalar kOpposed = -0.5;  // cos 120°
   for (const Touch& t : touches) {
-    if (t.manifold->getNumContacts() == 0) continue;  // already reduced with an earlier manifold
     bool pinched = false;
     for (const Touch& u : touches) {
       pinched = pinched || (u.body == t.body && u.link->m_multiBody == t.link->m_multiBody && u.link != t.link &&
@@ -102,23 +101,21 @@ void DirectContactSolver::KeepOnePointPerPinchingLink(btPersistentManifold** man
       }
     }
     if (!pinched || !line_contact) continue;
-    // Each of the pair's manifolds (one per piece of the body touching the link) keeps its deepest
-    // point. Not one point for the whole pair: where a pad spans two pieces, the deepest point
-    // jumps between them from step to step, differently on the two pads, and the squeeze becomes
-    // a couple (at friction 0.3 the ring turned 90 degrees in the lift).
-    for (const Touch& u : touches) {
-      if (u.body != t.body || u.link != t.link) continue;
-      btPersistentManifold* manifold = u.manifold;
-      int deepest = 0;
-      for (int p = 1; p < manifold->getNumContacts(); ++p) {
-        if (manifold->getContactPoint(p).getDistance() < manifold->getContactPoint(deepest).getDistance()) deepest = p;
-      }
-      for (int p = manifold->getNumContacts() - 1; p >= 0; --p) {
-        if (p == deepest) continue;
-        // removeContactPoint moves the last point into p: follow the kept one if it was last.
-        if (deepest == manifold->getNumContacts() - 1) deepest = p;
-        manifold->removeContactPoint(p);
-      }
+    // This manifold (one per piece of the body touching the link) keeps its deepest point; the
+    // pair's other manifolds are reduced on their own turn. Not one point for the whole pair:
+    // where a pad spans two pieces, the deepest point jumps between them from step to step,
+    // differently on the two pads, and the squeeze becomes a couple (at friction 0.3 the ring
+    // turned 90 degrees in the lift).
+    btPersistentManifold* manifold = t.manifold;
+    int deepest = 0;
+    for (int p = 1; p < manifold->getNumContacts(); ++p) {
+      if (manifold->getContactPoint(p).getDistance() < manifold->getContactPoint(deepest).getDistance()) deepest = p;
+    }
+    for (int p = manifold->getNumContacts() - 1; p >= 0; --p) {
+      if (p == deepest) continue;
+      // removeContactPoint moves the last point into p: follow the kept one if it was last.
+      if (deepest == manifold->getNumContacts() - 1) deepest = p;
+      manifold->removeContactPoint(p);
     }
   }
 }
