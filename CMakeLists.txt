@@ -32,6 +32,8 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
+# OMPL (transit moves around obstacles): its pkg-config file is broken on Debian 12, its CMake file works.
+find_package(ompl REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(shell)

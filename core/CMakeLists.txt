@@ -5,4 +5,5 @@ target_include_directories(ringtoss_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ringtoss_core PUBLIC RINGTOSS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ringtoss_core
   PUBLIC PkgConfig::EIGEN3 PkgConfig::BULLET PkgConfig::NLOPT Threads::Threads
-  PRIVATE PkgConfig::YAMLCPP PkgConfig::URDFDOM)
+  PRIVATE PkgConfig::YAMLCPP PkgConfig::URDFDOM ${OMPL_LIBRARIES})
+target_include_directories(ringtoss_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIR})

@@ -45,6 +45,12 @@ robot:
     wsg_finger_right_joint: 5.0
   gripper_force_limit: 40  # N, Drake's default for the WSG 50
   tool_frame: wsg_grasp_frame
+  # The planner never checks these against each other (as an SRDF's disable_collisions): link 5's
+  # primitive cylinder (Drake's, r 0.07 m) is fatter near joint 6 than the real wrist housing, so
+  # the flange's cylinder "enters" it at ordinary wrist angles (-2.5 mm at the default throw's
+  # posture); KUKA limits joint 6 to +-120 deg so that the real ones cannot touch.
+  allowed_collisions:
+    - [iiwa_link_5, iiwa_link_7]
 
 # The study's ring, lying flat on the floor (static in this game).
 ring:

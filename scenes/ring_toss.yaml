@@ -18,6 +18,7 @@
 #     acceleration_limits:   {joint: value} rad/s² or m/s², > 0         default: unlimited
 #     gripper_force_limit:   N, > 0                                     default: 40
 #     tool_frame:            link used by fk/jacobian/ik                default: the URDF's last link
+#     allowed_collisions:    [[link, link], ...] pairs the planner never checks (show collisions)
 #   ring: (req)              a torus; frame at its centre, z along its axis
 #     major_radius: (req)    m, > 0: ring axis to tube centre
 #     minor_radius: (req)    m, > 0, < major_radius: tube radius
@@ -43,6 +44,9 @@
 #     friction:              >= 0                                       default: 1
 #   gravity:                 [x, y, z] m/s²                             default: [0, 0, -9.81]
 #   time_step:               s, > 0 and <= 0.1                          default: 0.001
+#   planning:
+#     min_clearance:         m, >= 0, <= 1: the robot's closest approach to the scene, itself and
+#                            the held object (fingers excepted)          default: 0.01
 #
 #   A pose is {xyz: [x, y, z] (req, m), and at most one of rpy: [r, p, y] (rad) or
 #   rpy_deg: [r, p, y] (deg)}; rpy is URDF's roll-pitch-yaw about fixed x, y, z; default 0.
@@ -92,6 +96,12 @@ robot:
     wsg_finger_right_joint: 5.0
   gripper_force_limit: 40  # N, Drake's default for the WSG 50
   tool_frame: wsg_grasp_frame
+  # The planner never checks these against each other (as an SRDF's disable_collisions): link 5's
+  # primitive cylinder (Drake's, r 0.07 m) is fatter near joint 6 than the real wrist housing, so
+  # the flange's cylinder "enters" it at ordinary wrist angles (-2.5 mm at the default throw's
+  # posture); KUKA limits joint 6 to +-120 deg so that the real ones cannot touch.
+  allowed_collisions:
+    - [iiwa_link_5, iiwa_link_7]
 
 # The study's ring: 0.10 m / 0.03 m torus, 1 g, friction 1.
 ring:

@@ -13,6 +13,8 @@ packages=(
   libeigen3-dev liburdfdom-dev liburdfdom-headers-dev libyaml-cpp-dev libedit-dev
   libgtest-dev libgmock-dev libbenchmark-dev libnlopt-cxx-dev libbullet-dev
   liborocos-kdl-dev libkdl-parser-dev libmujoco-dev
+  libompl-dev   # transit moves around obstacles (RRTConnect)
+  libfcl-dev    # the collision benchmark's peer (tests/bench/collision_bench.cpp)
   librsvg2-dev librsvg2-bin   # the plot tests rasterise SVG with librsvg; rsvg-convert for looking at plots
 )
 

@@ -14,6 +14,7 @@ CommandTable BuildCommandTable() {
   RegisterSlipCommands(table);
   RegisterPlotCommands(table);
   RegisterExperimentCommands(table);
+  RegisterCollisionCommands(table);
   return table;
 }
 

@@ -73,20 +73,24 @@ struct Table {
   }
 };
 
-// The cells of one toss: status, planned and landing error, on target, slip, slip turn, touch,
-// throw acceleration, why it missed.
+// The cells of one toss: status, planned and landing error, on target, success (on target and
+// no robot contact), the plan's clearance, the robot's largest force on the scene, slip, slip turn,
+// touch after the release, throw acceleration, why it was no success.
 std::vector<std::string> TrialCells(const TossTrialResult& r) {
   if (r.status == TrialStatus::kPlanFailed) {
-    return {TrialStatusName(r.status), "-", "-", "-", "-", "-", "-", "-", r.error};
+    return {TrialStatusName(r.status), "-", "-", "-", "-", "-", "-", "-", "-", "-", "-", r.error};
   }
   if (r.status == TrialStatus::kSimulationFailed) {
-    return {TrialStatusName(r.status), Fixed(r.planned_landing_error_m), "-", "-", "-", "-", "-",
-            Fixed(r.throw_joint_acceleration_rad_s2, 3), r.error};
+    return {TrialStatusName(r.status), Fixed(r.planned_landing_error_m), "-", "-", "no", Fixed(r.min_clearance_m, 4),
+            "-", "-", "-", "-", Fixed(r.throw_joint_acceleration_rad_s2, 3), r.error};
   }
   return {TrialStatusName(r.status),
           Fixed(r.planned_landing_error_m),
           Fixed(r.landing_error_m),
           r.on_target ? "yes" : "no",
+          r.success ? "yes" : "no",
+          Fixed(r.min_clearance_m, 4),
+          r.robot_scene_contact ? Fixed(r.max_robot_scene_force_N, 1) : "-",
           Fixed(r.max_slip_m),
           Fixed(r.max_slip_rotation_rad * kDegPerRad, 3),
           r.robot_touched_after_release ? "yes" : "no",
@@ -95,10 +99,10 @@ std::vector<std::string> TrialCells(const TossTrialResult& r) {
 }
 
 std::vector<std::string> TrialHeader(Game game) {
-  return {"status",     "planned_error_m", "landing_error_m",   TargetKey(game), "max_slip_m",
-          "slip_turn_deg", "robot_touch",  "throw_accel_radps2", "miss_reason"};
+  return {"status",       "planned_error_m", "landing_error_m", TargetKey(game),    "success",    "clearance_m",
+          "scene_force_N", "max_slip_m",     "slip_turn_deg",   "robot_touch", "throw_accel_radps2", "miss_reason"};
 }
-const std::vector<bool> kTrialRight = {false, true, true, false, true, true, false, true, false};
+const std::vector<bool> kTrialRight = {false, true, true, false, false, true, true, true, true, false, true, false};
 
 void SweepCommand(CommandContext& c) {
   Session& session = c.session;
@@ -204,6 +208,8 @@ void TrialsCommand(CommandContext& c) {
       << "success_rate: " << Fixed(s.success_rate, 4) << "\n"
       << "success_rate_ci95: " << Fixed(s.interval.lo, 4) << " " << Fixed(s.interval.hi, 4) << " (Wilson)\n"
       << "misses: " << s.misses << "\n"
+      << "robot_scene_contacts: " << s.robot_scene_contacts << "\n"
+      << "robot_self_contacts: " << s.robot_self_contacts << "\n"
       << "plan_failures: " << s.plan_failures << "\n"
       << "simulation_failures: " << s.simulation_failures << "\n"
       << "landing_error.landed: " << s.landed << "\n";

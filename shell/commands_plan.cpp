@@ -40,6 +40,12 @@ void PrintGrasp(std::ostream& out, const GraspPlan& g, Game game) {
       << "grasp.candidates_tried: " << g.candidates_tried << "\n";
 }
 
+// "0.023456 between iiwa_link_4 and platform at t_s 22.681000".
+std::string ClearanceText(const ClearanceEvent& e) {
+  if (!e.found()) return "none (no pair checked)";
+  return Fixed(e.distance_m) + " between " + e.name_a + " and " + e.name_b + " at t_s " + Fixed(e.t_s);
+}
+
 void PrintPlan(std::ostream& out, const TossPlan& p, const RobotModel& robot, Game game) {
   const ThrowPlan& t = p.throw_plan;
   out << "strategy: " << ThrowStrategyName(t.strategy) << "\n"
@@ -47,6 +53,11 @@ void PrintPlan(std::ostream& out, const TossPlan& p, const RobotModel& robot, Ga
   for (const PlanSegment& s : p.segments) {
     out << "segment: " << s.phase << " " << Fixed(s.start_time_s) << " " << Fixed(s.end_time_s) << "\n";
   }
+  out << "clearance.required_m: " << Fixed(p.options.min_clearance_m) << "\n";
+  for (const SegmentClearance& s : p.clearance.segments) {
+    out << "clearance_m: " << s.segment.phase << " " << ClearanceText(s.min) << "\n";
+  }
+  out << "clearance.minimum_m: " << ClearanceText(p.clearance.min) << "\n";
   if (t.circle) {
     const ThrowCircle& c = *t.circle;
     out << "circle.joint: " << c.joint_name << "\n"
@@ -149,9 +160,22 @@ std::vector<ReportEntry> ReportEntries(const TossPlan& p, const ExecutionReport&
   if (r.robot_touched_after_release) {
     str("robot_touch", r.robot_touch_link + " at t = " + Fixed(r.robot_touch_time_s) + " s");
   }
+  const RobotContactSummary& rc = r.robot_contacts;
+  yes("robot_scene_contact", rc.scene_contact);
+  num("max_robot_scene_force_n", rc.max_scene_force_N);
+  if (rc.scene_contact) {
+    str("robot_scene_first_contact", rc.first_scene_link + " on " + rc.first_scene_body + " at t = " +
+                                         Fixed(rc.first_scene_time_s) + " s");
+  }
+  yes("robot_self_contact", rc.self_contact);
+  if (rc.self_contact) {
+    str("robot_self_first_contact", rc.first_self_a + " on " + rc.first_self_b + " at t = " +
+                                        Fixed(rc.first_self_time_s) + " s");
+  }
   yes("rested", r.rested);
   str("final_pose", PoseText(r.final_state.X_WB));
   str(peg_game ? "in_ring_reason" : "over_peg_reason", r.target_reason());
+  yes("success", r.success());
   str("miss_reason", miss.empty() ? "none" : miss);
   return e;
 }

@@ -1,6 +1,7 @@
 #include "shell/current_plan.h"
 
 #include "core/errors.h"
+#include "core/text/number_text.h"
 
 namespace ringtoss::shell {
 
@@ -17,6 +18,13 @@ const TossPlan& RequireCurrentPlan(Session& session) {
   if (!session.planned_from || !SameScene(session.planned_from->scene, state.scene()) ||
       !session.planned_from->q.isApprox(state.q(), 0.0)) {
     throw InputError("the scene or the joints changed since the plan was made: plan again");
+  }
+  // The plan's release sits on the step grid and its landing is the discrete flight's at that step.
+  const double step_s = session.CurrentWorldSetup().physics.time_step_s;
+  if (session.plan->options.time_step_s != step_s) {
+    throw InputError("the time step changed since the plan was made (planned at " +
+                     ShortestText(session.plan->options.time_step_s) + " s, now " + ShortestText(step_s) +
+                     " s): plan again");
   }
   return *session.plan;
 }

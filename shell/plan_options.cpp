@@ -15,6 +15,7 @@ std::vector<OptionSpec> PlanOptionSpecs() {
           {.name = "--joint", .kind = ArgKind::kJoint, .value_name = "NAME"},
           {.name = "--travel", .kind = ArgKind::kNumber, .value_name = "DEG"},
           {.name = "--grasp", .kind = ArgKind::kChoice, .value_name = "auto|push|sling", .choices = {"auto", "push", "sling"}},
+          {.name = "--min-clearance", .kind = ArgKind::kNumber, .value_name = "M"},
           {.name = "--ignore-limits", .takes_value = false}};
 }
 
@@ -25,7 +26,9 @@ const char* const kPlanOptionsHelp =
     "iiwa_joint_1), --travel DEG (its angular travel; default as much of its range as is left,\n"
     "up to half a turn), --grasp auto|push|sling (the gripper behind the ring along the throw, or\n"
     "ahead of it; auto, the default, plans both and keeps the one whose hand stays further from\n"
-    "the ring's predicted flight), --ignore-limits (keep a plan that breaks a joint limit).";
+    "the ring's predicted flight), --min-clearance M (the closest the robot may come to the scene, to\n"
+    "itself and to the held ring, in m; default the scene's planning.min_clearance, 0.01; a plan\n"
+    "closer is repaired or refused), --ignore-limits (keep a plan that breaks a joint limit).";
 
 TossPlanOptions OptionsFromArgs(const Session& session, const Args& args) {
   TossPlanOptions o;
@@ -42,6 +45,13 @@ TossPlanOptions OptionsFromArgs(const Session& session, const Args& args) {
     o.circular.travel_rad = travel_deg * kRadPerDeg;
   }
   if (args.has("--grasp") && args.word("--grasp") != "auto") o.grasp_style = ParseGraspStyle(args.word("--grasp"));
+  o.gripper_open_speed_mps = session.physics_settings.gripper_open_speed_mps;
+  o.min_clearance_m = session.scene->scene().min_clearance_m;
+  if (args.has("--min-clearance")) {
+    const double m = args.number("--min-clearance");
+    if (!(m >= 0.0 && m <= 1.0)) throw InputError("--min-clearance must be >= 0 and <= 1 m, got " + Fixed(m));
+    o.min_clearance_m = m;
+  }
   o.ignore_limits = args.flag("--ignore-limits");
   o.circular.ignore_limits = o.ignore_limits;
   return o;

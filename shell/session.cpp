@@ -1,5 +1,11 @@
 #include "shell/session.h"
 
+#include <ostream>
+
+#include "core/collision/collision_model.h"
+#include "core/collision/motion_clearance.h"
+#include "core/text/number_text.h"
+
 #include "core/errors.h"
 
 namespace ringtoss::shell {
@@ -23,6 +29,15 @@ WorldSetup Session::CurrentWorldSetup() const {
 void Session::ResetWorld() {
   const SceneState& state = RequireScene();
   world = BuildWorld(state.scene(), state.robot(), state.q(), CurrentWorldSetup());
+  // A robot that starts inside the scene is pushed out violently by the first steps: say so.
+  const CollisionModel model(state.scene(), state.robot());
+  ConfigurationQuery query;
+  query.thrown = false;
+  const ClearanceEvent e = ConfigurationClearance(model, state.robot(), state.q(), state.scene().robot.X_WBase, query);
+  if (e.found() && e.distance_m < 0.0) {
+    out << "warning: the robot starts in contact: " << e.name_a << " is " << FixedText(-e.distance_m) << " m inside "
+        << e.name_b << "; the first steps will push them apart\n";
+  }
 }
 
 std::filesystem::path Session::ResolvePath(const std::string& path) const {

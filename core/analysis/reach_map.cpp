@@ -81,6 +81,8 @@ std::string ReachReasonCategory(const std::string& message) {
     const std::size_t at = message.rfind(tail);
     if (at != std::string::npos) why = message.substr(at + std::string(tail).size());
   }
+  // The whole toss around a throw would come too close to the scene or the robot itself.
+  if (Contains(why, "m of clearance") || Contains(why, "minimum clearance")) return "clearance";
   if (Contains(why, "not inside the goal's distance") || Contains(why, "too close to the")) return "goal too close";
   if (Contains(why, "must be above its goal")) return "goal too high";
   if (Contains(why, "out of reach") || Contains(why, "unreachable")) return "release out of reach";

@@ -8,11 +8,18 @@
 namespace ringtoss {
 
 std::string MissReason(const TossPlan& p, const ExecutionReport& r) {
-  if (r.on_target()) return "";
+  if (r.success()) return "";
   const std::string thrown = ThrownObjectName(r.game);
   const std::string goal = std::string(TargetObjectName(r.game)) + "-top";
   std::ostringstream why;
-  if (!r.released) {
+  const RobotContactSummary& c = r.robot_contacts;
+  if (c.scene_contact) {
+    why << "robot hit " << c.first_scene_body << " (" << c.first_scene_link << " at t = " << FixedText(c.first_scene_time_s)
+        << " s, up to " << FixedText(c.max_scene_force_N, 1) << " N)";
+  } else if (c.self_contact) {
+    why << "robot hit itself (" << c.first_self_a << " and " << c.first_self_b << " at t = "
+        << FixedText(c.first_self_time_s) << " s)";
+  } else if (!r.released) {
     why << "the " << thrown << " never left the fingers";
   } else if (r.dropped_early) {
     why << "the " << thrown << " slipped out of the grasp at t = " << FixedText(r.release_time_s)

@@ -39,10 +39,15 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
   const double t0 = world.time_s();
   report.start_time_s = t0;
   auto plan_time = [&] { return world.time_s() - t0; };
+  RobotContactWatch watch(scene, robot);
+  auto step = [&] {
+    world.Step();
+    watch.Observe(world);
+  };
   // Steps until plan time reaches t (to within roundoff of the step grid).
   auto step_until = [&](double t_s, auto&& each_step) {
     while (plan_time() < t_s - 0.5 * h) {
-      world.Step();
+      step();
       each_step();
     }
   };
@@ -94,7 +99,7 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
   } else {
     const double give_up_s = plan_time() + kReleaseWindow_s;
     while (plan_time() < give_up_s - 0.5 * h) {
-      world.Step();
+      step();
       if (!world.ThrownTouches(SceneBody::kRobot)) {
         report.released = true;
         report.release_time_s = plan_time() - h;  // touched during the previous step, not this one
@@ -112,8 +117,8 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
   std::vector<TrajectorySample> samples{{plan_time(), world.thrown_state().X_WB.translation()}};
   report.flight.push_back({plan_time(), world.thrown_state()});
   long long slow_steps = 0;
-  for (long long step = 0; step < max_steps; ++step) {
-    world.Step();
+  for (long long k = 0; k < max_steps; ++k) {
+    step();
     const BodyState thrown = world.thrown_state();
     report.flight.push_back({plan_time(), thrown});
     samples.push_back({plan_time(), thrown.X_WB.translation()});
@@ -140,6 +145,11 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
   } else {
     report.over_peg = EvaluateRingOverPeg(report.final_state.X_WB, scene.ring, scene.peg);
   }
+  // The follow-through may end after the ring rests: run the plan out, still watching the robot.
+  step_until(plan.end_time_s, [] {});
+  report.robot_contacts = watch.summary();
+  report.robot_contacts.first_scene_time_s -= t0;
+  report.robot_contacts.first_self_time_s -= t0;
   report.end_time_s = plan_time();
   return report;
 }

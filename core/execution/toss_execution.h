@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/analysis/flight.h"
+#include "core/execution/robot_contact_watch.h"
 #include "core/physics/physics_world.h"
 #include "core/planning/toss_plan.h"
 
@@ -60,6 +61,9 @@ struct ExecutionReport {
   bool robot_touched_after_release = false;
   double robot_touch_time_s = 0.0;
   std::string robot_touch_link;  // the robot link it touched first
+  // The robot against the scene and itself over the whole run (robot_contact_watch.h; times are
+  // plan times like the others).
+  RobotContactSummary robot_contacts;
   std::vector<FlightSample> flight;       // from the release until rest / timeout
   std::optional<HeightCrossing> crossing;  // the frame's origin crossing the goal's height (plan time)
   double landing_error_m = 0.0;            // NaN without a crossing
@@ -69,6 +73,11 @@ struct ExecutionReport {
   PegInRing in_ring;         // peg_into_ring only
   // Landed on target by the game's test (over_peg or in_ring), and that test's reason.
   bool on_target() const { return game == Game::kPegIntoRing ? in_ring.in_ring : over_peg.over_peg; }
+  // What a robot owner calls a success: on target, the robot touched neither the scene nor
+  // itself, nor the thrown object after the release (a blow-up throws instead of reporting).
+  bool success() const {
+    return on_target() && !robot_contacts.scene_contact && !robot_contacts.self_contact && !robot_touched_after_release;
+  }
   const std::string& target_reason() const { return game == Game::kPegIntoRing ? in_ring.reason : over_peg.reason; }
   double end_time_s = 0.0;  // plan time at the end of the run
 };

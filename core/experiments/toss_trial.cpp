@@ -31,6 +31,7 @@ TossTrialResult RunTossTrial(const Scene& scene, const RobotModel& robot, const 
     return result;
   }
   result.planned_landing_error_m = plan.predicted.landing_error_m;
+  result.min_clearance_m = plan.clearance.min.distance_m;
   if (plan.throw_plan.circle) {
     result.throw_joint_acceleration_rad_s2 = std::abs(plan.throw_plan.circle->joint_acceleration_rad_s2);
     result.throw_travel_rad = plan.throw_plan.circle->travel_rad;
@@ -41,6 +42,10 @@ TossTrialResult RunTossTrial(const Scene& scene, const RobotModel& robot, const 
     const ExecutionReport report = ExecuteTossPlan(*world, scene, robot, plan, setup.execution);
     result.landing_error_m = report.landing_error_m;
     result.on_target = report.on_target();
+    result.success = report.success();
+    result.robot_scene_contact = report.robot_contacts.scene_contact;
+    result.robot_self_contact = report.robot_contacts.self_contact;
+    result.max_robot_scene_force_N = report.robot_contacts.max_scene_force_N;
     result.max_slip_m = report.max_slip_m;
     result.max_slip_rotation_rad = report.max_slip_rotation_rad;
     result.robot_touched_after_release = report.robot_touched_after_release;

@@ -39,11 +39,16 @@ struct TossTrialResult {
   // The execution (when it ran).
   double landing_error_m = 0.0;  // NaN when it never came down through the goal's height
   bool on_target = false;        // over the peg (or in the ring)
+  bool success = false;          // on target and no robot contact (ExecutionReport::success)
+  bool robot_scene_contact = false;
+  bool robot_self_contact = false;
+  double max_robot_scene_force_N = 0.0;
+  double min_clearance_m = 0.0;  // the plan's (TossPlan::clearance)
   double max_slip_m = 0.0;
   double max_slip_rotation_rad = 0.0;
   bool robot_touched_after_release = false;
   bool dropped_early = false;
-  std::string miss_reason;  // "" when on target (MissReason)
+  std::string miss_reason;  // "" on success (MissReason)
 };
 
 // Plans the toss from q_start on the scene and executes it in a fresh world. PlanError and

@@ -113,11 +113,13 @@ TrialsSummary Summarize(const TrialsResult& result) {
       case TrialStatus::kRan:
         break;
     }
-    if (t.result.on_target) {
+    if (t.result.success) {
       ++s.successes;
     } else {
       ++s.misses;
     }
+    if (t.result.robot_scene_contact) ++s.robot_scene_contacts;
+    if (t.result.robot_self_contact) ++s.robot_self_contacts;
     if (std::isfinite(t.result.landing_error_m)) errors.push_back(t.result.landing_error_m);
   }
   s.success_rate = s.done ? static_cast<double>(s.successes) / static_cast<double>(s.done) : 0.0;

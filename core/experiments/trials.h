@@ -70,7 +70,9 @@ struct TrialsSummary {
   std::size_t successes = 0;
   std::size_t plan_failures = 0;
   std::size_t simulation_failures = 0;
-  std::size_t misses = 0;  // ran, not on target
+  std::size_t misses = 0;  // ran, not a success (ExecutionReport::success)
+  std::size_t robot_scene_contacts = 0;  // ran with the robot touching the scene
+  std::size_t robot_self_contacts = 0;
   double success_rate = 0.0;  // successes / done
   Interval interval;          // 95 % Wilson, of successes / done
   // Over the trials that ran and came down through the goal's height (`landed` of them).

@@ -553,14 +553,16 @@ Eigen::Isometry3d PhysicsWorld::ThrownPoseInLink(int link) const {
   if (link < 0 || link >= static_cast<int>(impl_->model.links().size())) {
     throw InputError("no robot link " + std::to_string(link));
   }
-  return impl_->robot->LinkPose(link).inverse() * thrown_state().X_WB;
+  // The link from the joint positions after the step, as the body's state is: Bullet's cached
+  // link transforms are from the step's collision detection, one step behind.
+  return ComputeLinkPose(impl_->model, q(), link, impl_->scene.robot.X_WBase).inverse() * thrown_state().X_WB;
 }
 
 Eigen::Isometry3d PhysicsWorld::RingPoseInLink(int link) const {
   if (link < 0 || link >= static_cast<int>(impl_->model.links().size())) {
     throw InputError("no robot link " + std::to_string(link));
   }
-  return impl_->robot->LinkPose(link).inverse() * ring_state().X_WRing;
+  return ComputeLinkPose(impl_->model, q(), link, impl_->scene.robot.X_WBase).inverse() * ring_state().X_WRing;
 }
 
 // --- Ring and static bodies ---

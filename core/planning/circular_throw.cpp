@@ -55,6 +55,15 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
     throw InputError("the circular throw turns a revolute joint; " + joint.name + " is not one");
   }
   const int qj = joint.q_index;
+  // The joint that swings the elbow about the shoulder–wrist line (the redundant degree of
+  // freedom), for the elbow alternatives; -1: none.
+  int elbow_q = -1;
+  if (const std::optional<int> e = robot.FindJoint(options.elbow_joint_name)) {
+    const int k = robot.joints()[*e].q_index;
+    if (k >= 0 && std::find(context.arm_q_indices.begin(), context.arm_q_indices.end(), k) != context.arm_q_indices.end()) {
+      elbow_q = k;
+    }
+  }
   if (std::find(context.arm_q_indices.begin(), context.arm_q_indices.end(), qj) == context.arm_q_indices.end()) {
     throw InputError(joint.name + " is not one of the arm joints the throw may move");
   }
@@ -87,7 +96,8 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
   release_ik.tol_rad = 1e-9;
 
   // Why candidates failed: the message gives the first reason of the furthest stage reached
-  // (0 geometry, 1 joint rate, 2 IK, 3 travel and limits after IK), the nearest miss.
+  // (0 geometry, 1 joint rate, 2 IK, 3 travel and limits after IK, 4 the whole toss's
+  // clearance), the nearest miss.
   std::string why_not;
   int stage = 0;
   std::string best_reason;
@@ -102,7 +112,6 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
     }
     why_not.clear();
   };
-  std::optional<ThrowPlan> best;
   // Candidate (height, radius) pairs, slowest joint rate first: a slower throw loads the grasp less.
   struct Candidate {
     double height_m, radius_m, rate_rad_s;
@@ -131,7 +140,10 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
   for (const Candidate& candidate : candidates) {
     const double radius_m = candidate.radius_m;
     const double release_height_m = candidate.height_m;
-    for (double direction : {+1.0, -1.0}) {  // about +axis (counter-clockwise seen along it) or −axis
+    std::vector<ThrowPlan> found;
+    // The throw about +axis (direction +1: counter-clockwise seen along it) or −axis, with the
+    // release posture IK finds from `seed` (the elbow it lands on); nullopt with why_not set.
+    auto make_plan = [&](double direction, const Eigen::VectorXd& seed) -> std::optional<ThrowPlan> {
       note();
       stage = 0;
       // The axis as posed at the seed; joints before this one do not move during the throw, so it
@@ -150,7 +162,7 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
       if (radius_m >= d_m) {
         why_not = "radius " + ShortestText(radius_m) + " m is not inside the goal's distance " + FixedText(d_m, 4) +
                   " m from the axis";
-        continue;
+        return std::nullopt;
       }
       // Tangent point: ψ = acos(ρ/d) behind the goal's azimuth along the direction of motion.
       const double psi = std::acos(radius_m / d_m);
@@ -164,7 +176,7 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
         flight_time_s = DiscreteLevelReleaseFlightTime(p_release_W, context.p_goal_W, g_W, h_s);
       } catch (const PlanError& e) {
         why_not = std::string(e.what()) + " (release height " + ShortestText(release_height_m) + " m)";
-        continue;
+        return std::nullopt;
       }
       stage = 1;
       const double speed_mps = tangent_length_m / flight_time_s;
@@ -173,7 +185,7 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
         why_not = "radius " + ShortestText(radius_m) + " m needs " + joint.name + " at " +
                   FixedText(std::abs(rate_rad_s), 4) + " rad/s, over its limit " +
                   FixedText(joint.limits.velocity, 4) + " rad/s";
-        continue;
+        return std::nullopt;
       }
       stage = 2;
       // The held ring at release: axis up, +x (centre → pinch) against the motion when pushing.
@@ -186,7 +198,7 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
         X_WHeld.linear().col(1) = z_W.cross(x_W);
         X_WHeld.linear().col(2) = z_W;
         X_WHeld.translation() = p_release_W;
-        release = solver.Solve(X_WHeld, context.q_seed, release_ik);
+        release = solver.Solve(X_WHeld, seed, release_ik);
         if (release.solved) break;
       }
       if (!release.solved) {
@@ -194,7 +206,7 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
                   ShortestText(release_height_m) + " m is out of reach (best IK attempt " +
                   FixedText(release.position_error_m, 4) + " m, " + FixedText(release.orientation_error_rad, 4) +
                   " rad off)";
-        continue;
+        return std::nullopt;
       }
       stage = 3;
       const Eigen::VectorXd& q_r = release.q;
@@ -209,24 +221,24 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
       if (!options.ignore_limits && room_ahead_rad < stop_rad) {
         why_not = joint.name + " at release (" + Deg(q_r(qj)) + ") leaves " + Deg(room_ahead_rad) +
                   " to stop, the follow-through needs " + Deg(stop_rad);
-        continue;
+        return std::nullopt;
       }
       double travel_rad = options.travel_rad.value_or(std::min(room_back_rad, kDefaultMaxTravel_rad));
       if (!options.ignore_limits && travel_rad > room_back_rad + 1e-12) {
         why_not = "a travel of " + Deg(travel_rad) + " from the release at " + Deg(q_r(qj)) + " would pass " +
                   joint.name + "'s limit (room " + Deg(room_back_rad) + ")";
-        continue;
+        return std::nullopt;
       }
       if (!(travel_rad > 0.0)) {
         why_not = joint.name + " at release (" + Deg(q_r(qj)) + ") leaves no travel";
-        continue;
+        return std::nullopt;
       }
       // The release falls on the simulator's step grid (the throw starts on it): the travel is
       // trimmed to make T_ca a whole number of steps.
       const double steps = std::floor(2.0 * travel_rad / (omega * h_s) + 1e-9);
       if (steps < 1.0) {
         why_not = "a travel of " + Deg(travel_rad) + " is shorter than one time step";
-        continue;
+        return std::nullopt;
       }
       travel_rad = 0.5 * omega * steps * h_s;
       const double T_cv = travel_rad / omega;
@@ -236,13 +248,13 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
       if (T_ca > kMaxThrowDuration_s) {
         why_not = "radius " + ShortestText(radius_m) + " m: the goal is too close to the circle (tangent " +
                   FixedText(tangent_length_m, 6) + " m), the throw would last " + FixedText(T_ca, 1) + " s";
-        continue;
+        return std::nullopt;
       }
       const double accel = rate_rad_s / T_ca;  // signed, = ω / (2 T_cv)
       if (!options.ignore_limits && std::abs(accel) > a_limit) {
         why_not = "a travel of " + Deg(travel_rad) + " needs " + FixedText(std::abs(accel), 4) + " rad/s², over " +
                   joint.name + "'s limit " + FixedText(a_limit, 4) + " rad/s²";
-        continue;
+        return std::nullopt;
       }
 
       ThrowPlan plan;
@@ -304,10 +316,47 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
       circle.tangent_length_m = to_goal_h.dot(t_h);
       circle.tangent_miss_m = (to_goal_h - circle.tangent_length_m * t_h).norm();
       plan.circle = circle;
-      // Prefer the direction with the gentler acceleration (more travel).
-      if (!best || std::abs(accel) < std::abs(best->circle->joint_acceleration_rad_s2)) best = std::move(plan);
+      return plan;
+    };
+    for (double direction : {+1.0, -1.0}) {
+      if (std::optional<ThrowPlan> plan = make_plan(direction, context.q_seed)) found.push_back(std::move(*plan));
     }
-    if (best) return *best;
+    // The direction with the gentler acceleration (more travel) first; the first the filter takes.
+    if (found.size() == 2 && std::abs(found[1].qd_release(qj) / found[1].duration_s) <
+                                 std::abs(found[0].qd_release(qj) / found[0].duration_s)) {
+      std::swap(found[0], found[1]);
+    }
+    for (ThrowPlan& plan : found) {
+      if (context.candidate_filter) {
+        note();
+        stage = 4;
+        why_not = context.candidate_filter(plan);
+        if (!why_not.empty()) continue;
+      }
+      return plan;
+    }
+    // The whole toss was refused for every plan here (its clearance, or a limit of the moves
+    // around the throw): the arm is redundant, so try the same release with the elbow elsewhere
+    // (IK seeded with the elbow joint turned), the nearest turn first.
+    if (!found.empty() && context.candidate_filter && elbow_q >= 0) {
+      for (double turn_rad : options.elbow_turns_rad) {
+        for (double direction : {+1.0, -1.0}) {
+          Eigen::VectorXd seed = context.q_seed;
+          seed(elbow_q) += turn_rad;
+          note();
+          std::optional<ThrowPlan> plan = make_plan(direction, seed);
+          if (!plan) continue;
+          // The same posture as before: nothing new to try.
+          bool seen = false;
+          for (const ThrowPlan& f : found) seen = seen || (f.q_release - plan->q_release).cwiseAbs().maxCoeff() < 1e-3;
+          if (seen) continue;
+          stage = 4;
+          why_not = context.candidate_filter(*plan);
+          if (why_not.empty()) return *plan;
+          found.push_back(std::move(*plan));
+        }
+      }
+    }
   }
   note();
   throw PlanError("no circular throw about " + joint.name + " works (" + std::to_string(failures) +

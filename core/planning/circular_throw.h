@@ -38,6 +38,10 @@ struct CircularThrowOptions {
   // Keep a throw that breaks the joint's velocity, acceleration or position limits (the plan then
   // reports the violation instead of refusing).
   bool ignore_limits = false;
+  // When the whole toss around a release is refused (candidate_filter), the same release is tried
+  // with IK seeded with this joint turned by each of these (the elbow elsewhere on its circle).
+  std::string elbow_joint_name = "iiwa_joint_3";
+  std::vector<double> elbow_turns_rad = {0.6, -0.6, 1.2, -1.2};
   double ik_timeout_ms = 1000.0;  // per IK solve, a backstop: each solve makes at most 40 attempts
   std::uint64_t rng_seed = 0;
 };

@@ -622,8 +622,6 @@ ThrowPlan PlanSampledThrow(const ThrowContext& context, const SampledThrowOption
       continue;
     }
 
-    ++stats.successes;
-    stats.best_violation = 0.0;
     ThrowPlan plan;
     plan.strategy = ThrowStrategy::kSampled;
     plan.grasp_style = context.grasp_style;
@@ -637,6 +635,15 @@ ThrowPlan PlanSampledThrow(const ThrowContext& context, const SampledThrowOption
     plan.v_release_W = V_ring.v_W;
     plan.w_release_W = V_ring.w_W;
     plan.flight_time_s = options.flight_time_s;
+    if (context.candidate_filter) {
+      const std::string why = context.candidate_filter(plan);
+      if (!why.empty()) {
+        stats.last_failure = why;
+        continue;
+      }
+    }
+    ++stats.successes;
+    stats.best_violation = 0.0;
     plan.sampled = stats;
     finish_stats();
     return plan;

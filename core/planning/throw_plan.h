@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,6 +49,10 @@ struct ThrowContext {
   Eigen::Vector3d p_goal_W = Eigen::Vector3d::Zero();
   double time_step_s = 0.001;  // the simulator's step, for the discrete-flight correction
   GraspStyle grasp_style = GraspStyle::kPush;
+  // Every candidate a planner would return is first offered here: "" accepts it, otherwise the
+  // reason it is refused (the workflow assembles the whole toss and checks its clearance) and the
+  // planner goes on to its next candidate. Unset: every candidate is accepted.
+  std::function<std::string(const struct ThrowPlan&)> candidate_filter;
 };
 
 // The circle the ring's centre travels in the circular strategy.

@@ -7,6 +7,8 @@
 #include "core/analysis/flight.h"
 #include "core/errors.h"
 #include "core/kinematics/kinematics.h"
+#include "core/planning/plan_clearance.h"
+#include "core/planning/transit_planner.h"
 #include "core/text/number_text.h"
 
 namespace ringtoss {
@@ -28,7 +30,6 @@ constexpr double kSpeedBound_s = 0.05;
 constexpr double kClearanceWindow_s = 0.3;
 // From when the opening pads have left the tube (8 mm at 0.42 m/s): before, they touch it by design.
 constexpr double kClearanceStart_s = 0.02;
-constexpr double kFingerOpenSpeed_mps = 0.42;
 constexpr double kMaxStop_s = 5.0;
 
 class KnotBuilder {
@@ -122,6 +123,14 @@ std::vector<Eigen::VectorXd> StraightLine(const RobotModel& robot, const Scene& 
   }
   out.push_back(b.Arm(q_to));
   return out;
+}
+
+// "during the lift" for a plan time.
+std::string SegmentAtText(const TossPlan& plan, double t_s) {
+  for (const PlanSegment& s : plan.segments) {
+    if (t_s >= s.start_time_s - 1e-12 && t_s <= s.end_time_s + 1e-12) return "during the " + s.phase;
+  }
+  return "after the plan";
 }
 
 double PathLength(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
@@ -287,7 +296,7 @@ double FollowThroughClearance(const RobotModel& robot, const Scene& scene, const
   for (double t = kClearanceStart_s; t <= kClearanceWindow_s + 1e-12; t += options.time_step_s) {
     const JointSample s = traj.Sample(std::min(t_release_s + t, traj.end_time_s()));
     for (size_t i = 0; i < arm.size(); ++i) q(arm[i]) = s.q(i);
-    const double q_finger = std::min(finger_limits.upper, q_on_tube + kFingerOpenSpeed_mps * t);
+    const double q_finger = std::min(finger_limits.upper, q_on_tube + options.gripper_open_speed_mps * t);
     for (int k : finger_q) q(k) = q_finger;
     const std::vector<Eigen::Isometry3d> X_WL = ComputeLinkPoses(robot, q, scene.robot.X_WBase);
     const int step = static_cast<int>(std::round(t / options.time_step_s));
@@ -301,6 +310,24 @@ double FollowThroughClearance(const RobotModel& robot, const Scene& scene, const
     }
   }
   return clearance_m;
+}
+
+void CheckMinClearance(double min_clearance_m) {
+  if (!(min_clearance_m >= 0.0 && min_clearance_m <= 1.0)) {
+    throw InputError("minimum clearance must be >= 0 and <= 1 m, got " + ShortestText(min_clearance_m));
+  }
+}
+
+// Refuses a start pose that already breaks the clearance (a model whose links start in the box).
+void CheckStartPose(const CollisionModel& model, const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q,
+                    double min_clearance_m) {
+  const ClearanceEvent e = ConfigurationClearance(model, robot, q, scene.robot.X_WBase);
+  if (e.found() && e.distance_m < min_clearance_m) {
+    throw PlanError("the robot's start pose " +
+                    (e.distance_m < 0.0 ? "already has " + e.name_a + " " + FixedText(-e.distance_m) + " m inside " + e.name_b
+                                        : "brings " + e.name_a + " within " + FixedText(e.distance_m) + " m of " + e.name_b) +
+                    " (minimum clearance " + ShortestText(min_clearance_m) + " m)");
+  }
 }
 
 }  // namespace
@@ -343,6 +370,7 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
     throw InputError("move limit fractions must be in (0, 1]");
   }
   if (!(options.time_step_s > 0.0)) throw InputError("time step must be > 0 s");
+  CheckMinClearance(options.min_clearance_m);
   TossPlan plan;
   plan.options = options;
   plan.grasp = grasp;
@@ -365,12 +393,47 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
     b.Through(StraightLine(robot, scene, grasp, X_WFrom, X_WTo, q_from, q_to, 4, b), T);
   };
 
+  // A move between two rests: straight in joint space when that keeps the clearance, else around
+  // the obstacles through OMPL's waypoints (transit_planner.h), rest to rest between each.
+  const CollisionModel collision_model(scene, robot);
+  CheckStartPose(collision_model, scene, robot, q_start, options.min_clearance_m);
+  auto transit = [&](const Eigen::VectorXd& q_from, const Eigen::VectorXd& q_to, bool holding, const char* what) {
+    TransitQuery query;
+    query.model = &collision_model;
+    query.robot = &robot;
+    query.X_WBase = scene.robot.X_WBase;
+    query.arm_q_indices = plan.arm_q_indices;
+    query.q_from = q_from;
+    query.q_to = q_to;
+    query.holding = holding;
+    query.hand_link = grasp.held_in_hand.link;
+    query.X_LH = grasp.held_in_hand.X_LF;
+    query.min_clearance_m = options.min_clearance_m;
+    std::vector<Eigen::VectorXd> waypoints{b.Arm(q_from), b.Arm(q_to)};
+    if (!TransitMoveClear(query, q_from, q_to)) {
+      const std::optional<TransitResult> r = PlanTransit(query, options.transit);
+      if (!r) {
+        throw PlanError(std::string("no move ") + what + " keeps " + ShortestText(options.min_clearance_m) +
+                        " m of clearance (OMPL RRTConnect found no path)");
+      }
+      waypoints = r->waypoints_arm;
+      ++plan.transit_repairs;
+      plan.transit_repair_durations_s.push_back(r->duration_s);
+    }
+    for (size_t i = 1; i < waypoints.size(); ++i) {
+      b.Rest(b.now_s() + std::max(kMinMoveDuration_s, b.MoveDuration(waypoints[i - 1], waypoints[i], fv, fa)), waypoints[i]);
+    }
+  };
+
   // pregrasp: open the fingers, move to the pregrasp pose.
   b.Rest(0.0, b.Arm(q_start), "pregrasp").gripper_width_m = grasp.open_width_m;
   segment("pregrasp");
   // Opening takes (open − current gap)/speed at most; wait for it before moving.
-  b.Rest(b.now_s() + std::max(kMinMoveDuration_s, b.MoveDuration(b.Arm(q_start), b.Arm(grasp.q_pregrasp), fv, fa)),
-         b.Arm(grasp.q_pregrasp));
+  {
+    Eigen::VectorXd q_open = q_start;
+    for (int k : FingerQIndices(robot, grasp.hand_link)) q_open(k) = grasp.q_pregrasp(k);
+    transit(q_open, grasp.q_pregrasp, false, "to the pregrasp");
+  }
   close_segment();
 
   // grasp: straight in along the fingers.
@@ -397,7 +460,12 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
   segment("pre-throw");
   b.knots().back().phase = "pre-throw";
   const Eigen::VectorXd q_throw0 = b.Arm(throw_plan.q_start);
-  b.Rest(b.now_s() + b.MoveDuration(b.Arm(grasp.q_lift), q_throw0, fv, fa), q_throw0, "settle");
+  {
+    Eigen::VectorXd q_to = grasp.q_lift;
+    for (size_t i = 0; i < plan.arm_q_indices.size(); ++i) q_to(plan.arm_q_indices[i]) = q_throw0(static_cast<Eigen::Index>(i));
+    transit(grasp.q_lift, q_to, true, "to the throw's start");
+    b.knots().back().phase = "settle";
+  }
   close_segment();
   segment("settle");
   // The throw starts on the simulator's step grid, so that its release does too.
@@ -455,25 +523,60 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
   // follow-through: first the hand drops away from the ring, then every joint stops.
   segment("follow-through");
   // The drop-away's back-off that keeps the fingers furthest from the flying ring.
+  // Among those that keep the arm clear of the scene (fingers fully open: the widest they get).
   {
-    const KnotBuilder before = b;
-    double best_clearance_m = -std::numeric_limits<double>::infinity();
-    std::optional<KnotBuilder> best;
+    struct Option {
+      KnotBuilder knots;
+      double fall_fraction, backoff_mps2, ring_clearance_m;
+    };
+    std::vector<Option> tried;
     for (double fall_fraction : options.drop_away_fall_fractions)
     for (double backoff_mps2 : options.drop_away_backoffs_mps2) {
-      KnotBuilder trial = before;
+      KnotBuilder trial = b;
       FollowThrough(robot, scene, grasp, throw_plan, plan.arm_q_indices, options, fall_fraction, backoff_mps2, trial);
       const double clearance_m = FollowThroughClearance(robot, scene, grasp, throw_plan, plan.joint_names,
                                                         plan.arm_q_indices, trial.knots(), plan.release_time_s, options);
-      if (!best || clearance_m > best_clearance_m + 1e-9) {
-        best_clearance_m = clearance_m;
-        plan.drop_away_backoff_mps2 = backoff_mps2;
-        plan.drop_away_fall_fraction = fall_fraction;
-        best = std::move(trial);
+      tried.push_back({std::move(trial), fall_fraction, backoff_mps2, clearance_m});
+    }
+    // Largest ring clearance first (ties within 1 nm: the earlier).
+    std::vector<size_t> order(tried.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) {
+      return tried[x].ring_clearance_m > tried[y].ring_clearance_m + 1e-9;
+    });
+    Eigen::VectorXd q_open = q_start;
+    for (int k : FingerQIndices(robot, grasp.hand_link)) {
+      q_open(k) = robot.joints()[robot.movable_joints()[k]].limits.upper;
+    }
+    size_t chosen = order.front();
+    for (size_t i : order) {
+      std::vector<TrajectoryKnot> tail;
+      for (const TrajectoryKnot& k : tried[i].knots.knots()) {
+        if (k.t_s >= plan.release_time_s - 1e-12) {
+          tail.push_back(k);
+          tail.back().gripper_width_m = std::numeric_limits<double>::quiet_NaN();
+          tail.back().phase.clear();
+        }
+      }
+      if (tail.size() < 2) break;
+      const JointTrajectory traj(robot, plan.joint_names, tail);
+      MotionToCheck m;
+      m.arm = &traj;
+      m.q_other = q_open;
+      m.segments = {{"follow-through", tail.front().t_s, tail.back().t_s}};
+      m.X_WBase = scene.robot.X_WBase;
+      m.time_step_s = options.time_step_s;
+      m.threshold_m = options.min_clearance_m;
+      m.skip_thrown = true;
+      if (!CheckMotionClearance(collision_model, robot, m).first_violation.found()) {
+        chosen = i;
+        break;
       }
     }
-    b = std::move(*best);
-    plan.follow_through_clearance_m = best_clearance_m;
+    plan.drop_away_backoff_mps2 = tried[chosen].backoff_mps2;
+    plan.drop_away_fall_fraction = tried[chosen].fall_fraction;
+    plan.follow_through_clearance_m = tried[chosen].ring_clearance_m;
+    b = std::move(tried[chosen].knots);
   }
   close_segment();
   plan.end_time_s = b.now_s();
@@ -484,6 +587,16 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
   if (plan.limit_violation && !options.ignore_limits) {
     throw PlanError("the plan breaks a limit: " + DescribeLimitViolation(*plan.limit_violation, robot) +
                     " (plan with --ignore-limits to keep it anyway)");
+  }
+  {
+    const CollisionModel& model = collision_model;
+    plan.clearance = CheckMotionClearance(model, robot, TossPlanMotion(scene, robot, plan, whole, q_start, options.min_clearance_m));
+    if (plan.clearance.first_violation.found()) {
+      const ClearanceEvent& e = plan.clearance.first_violation;
+      throw PlanError("the plan brings " + e.name_a + " within " + FixedText(e.distance_m) + " m of " + e.name_b +
+                      " at t = " + FixedText(e.t_s) + " s (" + SegmentAtText(plan, e.t_s) + "; minimum clearance " +
+                      ShortestText(options.min_clearance_m) + " m)");
+    }
   }
   plan.predicted = PredictLanding(throw_plan.X_WHeld_release.translation(), throw_plan.v_release_W, scene.gravity_W,
                                   options.time_step_s, plan.p_goal_W);
@@ -502,8 +615,21 @@ TossPlan PlanThrowAndAssemble(const Scene& scene, const RobotModel& robot, const
   std::optional<PlanError> first_error;
   for (GraspStyle style : styles) {
     try {
-      const ThrowContext context = MakeThrowContext(scene, robot, grasp, style, options.time_step_s);
-      TossPlan plan = AssembleTossPlan(scene, robot, q_start, grasp, PlanThrow(context, options), options);
+      ThrowContext context = MakeThrowContext(scene, robot, grasp, style, options.time_step_s);
+      // A throw is taken only if the whole toss around it can be assembled: within the limits,
+      // clear of the scene and the robot itself.
+      std::optional<TossPlan> assembled;
+      context.candidate_filter = [&](const ThrowPlan& t) -> std::string {
+        try {
+          assembled = AssembleTossPlan(scene, robot, q_start, grasp, t, options);
+          return "";
+        } catch (const PlanError& e) {
+          assembled.reset();
+          return e.what();
+        }
+      };
+      const ThrowPlan throw_plan = PlanThrow(context, options);
+      TossPlan plan = assembled ? std::move(*assembled) : AssembleTossPlan(scene, robot, q_start, grasp, throw_plan, options);
       if (!best || plan.follow_through_clearance_m > best->follow_through_clearance_m) best = std::move(plan);
     } catch (const PlanError& e) {
       if (!first_error) first_error = e;
@@ -515,6 +641,8 @@ TossPlan PlanThrowAndAssemble(const Scene& scene, const RobotModel& robot, const
 
 TossPlan PlanToss(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
                   const TossPlanOptions& options) {
+  CheckMinClearance(options.min_clearance_m);
+  CheckStartPose(CollisionModel(scene, robot), scene, robot, q_start, options.min_clearance_m);
   return PlanThrowAndAssemble(scene, robot, q_start, PlanGrasp(scene, robot, q_start, options.grasp), options);
 }
 

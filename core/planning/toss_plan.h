@@ -14,12 +14,14 @@
 #include <string>
 #include <vector>
 
+#include "core/collision/motion_clearance.h"
 #include "core/model/robot_model.h"
 #include "core/planning/circular_throw.h"
 #include "core/planning/grasp_plan.h"
 #include "core/planning/projectile.h"
 #include "core/planning/sampled_throw.h"
 #include "core/planning/throw_plan.h"
+#include "core/planning/transit_planner.h"
 #include "core/scene/scene.h"
 #include "core/trajectory/joint_trajectory.h"
 
@@ -40,6 +42,12 @@ struct TossPlanOptions {
   double approach_speed_mps = 0.1;  // the pads' speed on the straight approach and lift
   // The fingers close at this speed (the physics world's gripper speed), then the grasp settles.
   double gripper_speed_mps = 0.05;
+  // ... and open at this speed (the physics world's gripper_open_speed_mps: the WSG 50's top speed).
+  double gripper_open_speed_mps = 0.42;
+  // The smallest distance the robot may come to the scene, to itself, and (while held, but for
+  // the fingers) to the thrown object; a plan closer than this is repaired or refused.
+  double min_clearance_m = 0.01;
+  TransitOptions transit;  // the OMPL search for a transit move that the straight one cannot make
   double close_settle_s = 0.3;
   double prethrow_settle_s = 1.0;  // the study: let the ring settle before the throw
   // The fingers are told to open this long before the release instant, so that they let go at it:
@@ -83,6 +91,10 @@ struct TossPlan {
   double drop_away_backoff_mps2 = 0.0;
   double drop_away_fall_fraction = 0.0;
   double follow_through_clearance_m = 0.0;
+  // The whole plan against the scene and itself (plan_clearance.h), per segment.
+  ClearanceReport clearance;
+  int transit_repairs = 0;  // transit moves planned around obstacles (OMPL)
+  std::vector<double> transit_repair_durations_s;  // the planning time of each
   JointTrajectory Trajectory(const RobotModel& robot) const { return JointTrajectory(robot, joint_names, knots); }
 };
 

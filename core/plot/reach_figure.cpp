@@ -29,6 +29,7 @@ std::string ReachCategoryColour(const std::string& category) {
       {"no trajectory found", "#8c564b"},
       {"landing miss", "#bcbd22"},
       {"breaks a limit", "#ff9896"},
+      {"clearance", "#000080"},
       {"not run", "#ffffff"},
   };
   for (const auto& [name, colour] : kColours) {

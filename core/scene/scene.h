@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace ringtoss {
 
@@ -30,6 +32,9 @@ struct RobotSpec {
   double gripper_force_limit_N = 40.0;
   // Default frame of fk/jacobian/ik (a link of the URDF); empty: the URDF's last link.
   std::string tool_frame;
+  // Link pairs the planner never checks against each other (an SRDF's disable_collisions): pairs
+  // the URDF's primitives make overlap where the real links cannot touch.
+  std::vector<std::pair<std::string, std::string>> allowed_collisions;
 };
 
 struct RingSpec {
@@ -76,6 +81,8 @@ struct Scene {
   GroundSpec ground;
   Eigen::Vector3d gravity_W{0.0, 0.0, -9.81};  // m/s²
   double time_step_s = 0.001;
+  // Planning: the smallest distance the robot may come to the scene, itself or the held object (m).
+  double min_clearance_m = 0.01;
 };
 
 }  // namespace ringtoss

@@ -61,14 +61,16 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 // Known keys of each map, in the order the docs list them.
 const std::vector<std::string> kTopKeys = {"robot",  "ring",    "platform", "peg",
-                                           "ground", "gravity", "time_step", "game"};
+                                           "ground", "gravity", "time_step", "game", "planning"};
 const std::vector<std::string> kRobotKeys = {"urdf",          "base", "initial_positions", "initial_positions_deg",
-                                             "acceleration_limits", "gripper_force_limit", "tool_frame"};
+                                             "acceleration_limits", "gripper_force_limit", "tool_frame",
+                                             "allowed_collisions"};
 const std::vector<std::string> kRingKeys = {"major_radius",     "minor_radius", "mass", "friction", "spinning_friction",
                                             "rolling_friction", "profile",      "pose"};
 const std::vector<std::string> kPlatformKeys = {"size", "friction", "pose"};
 const std::vector<std::string> kPegKeys = {"radius", "length", "mass", "friction", "pose"};
 const std::vector<std::string> kGroundKeys = {"enabled", "height", "friction"};
+const std::vector<std::string> kPlanningKeys = {"min_clearance"};
 const std::vector<std::string> kPoseKeys = {"xyz", "rpy", "rpy_deg"};
 
 std::string Join(const std::vector<std::string>& items) {
@@ -341,6 +343,7 @@ class SceneParser {
     std::vector<JointValue> initial_positions;
     std::vector<JointValue> acceleration_limits;
     std::optional<Entry> tool_frame;
+    std::optional<Entry> allowed_collisions;
   };
 
   std::vector<JointValue> JointMap(const Entry& entry) const {
@@ -376,6 +379,22 @@ class SceneParser {
     if (auto tool = robot.Find("tool_frame")) {
       scene.robot.tool_frame = String(*tool);
       input.tool_frame = tool;
+    }
+    if (auto allowed = robot.Find("allowed_collisions")) {
+      input.allowed_collisions = allowed;
+      const YAML::Node& list = allowed->value;
+      if (!list.IsSequence()) {
+        Fail(allowed->line, allowed->path + " must be a list of link pairs [[a, b], ...], got " + Describe(list));
+      }
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const YAML::Node pair = list[i];
+        const int line = LineOf(pair, allowed->line);
+        const std::string path = allowed->path + "[" + std::to_string(i) + "]";
+        if (!pair.IsSequence() || pair.size() != 2 || !pair[0].IsScalar() || !pair[1].IsScalar()) {
+          Fail(line, path + " must be a pair of link names [a, b], got " + Describe(pair));
+        }
+        scene.robot.allowed_collisions.push_back({pair[0].Scalar(), pair[1].Scalar()});
+      }
     }
     return input;
   }
@@ -465,6 +484,18 @@ class SceneParser {
     if (auto e = m.Find("friction")) ground.friction = NonNegative(*e);
   }
 
+  void ParsePlanning(const Map& map, Scene& scene) const {
+    const auto entry = map.Find("planning");
+    if (!entry) return;
+    const Map m(*this, *entry, kPlanningKeys);
+    if (auto e = m.Find("min_clearance")) {
+      scene.min_clearance_m = Number(*e);
+      if (!(scene.min_clearance_m >= 0.0 && scene.min_clearance_m <= 1.0)) {
+        Fail(e->line, e->path + " must be >= 0 and <= 1 m, got " + e->value.Scalar());
+      }
+    }
+  }
+
   // --- Robot -----------------------------------------------------------------------------------
   RobotModel LoadRobot(const RobotInput& input, Scene& scene) const {
     const fs::path& path = scene.robot.urdf_path;
@@ -530,6 +561,25 @@ class SceneParser {
       scene.robot.initial_positions[jv.name] = q;
     }
 
+    for (std::size_t i = 0; i < scene.robot.allowed_collisions.size(); ++i) {
+      const auto& [a, b] = scene.robot.allowed_collisions[i];
+      for (const std::string& name : {a, b}) {
+        const std::optional<int> link = robot.FindLink(name);
+        if (!link || robot.links()[*link].collisions.empty()) {
+          std::vector<std::string> links;
+          for (const Link& l : robot.links()) {
+            if (!l.collisions.empty()) links.push_back(l.name);
+          }
+          Fail(LineOf(input.allowed_collisions->value[i], input.allowed_collisions->line),
+               input.allowed_collisions->path + "[" + std::to_string(i) + "] names '" + name + "', not a link of " +
+                   robot.name() + " with collision shapes (links: " + Join(links) + ")");
+        }
+      }
+      if (a == b) {
+        Fail(LineOf(input.allowed_collisions->value[i], input.allowed_collisions->line),
+             input.allowed_collisions->path + "[" + std::to_string(i) + "] pairs '" + a + "' with itself");
+      }
+    }
     if (input.tool_frame && !robot.FindLink(scene.robot.tool_frame)) {
       std::vector<std::string> links;
       for (const Link& link : robot.links()) links.push_back(link.name);
@@ -607,6 +657,7 @@ LoadedScene SceneParser::Parse(std::string_view text) {
   ParsePlatform(top, scene.platform);
   ParsePeg(top, scene.game, scene.peg);
   ParseGround(top, scene.ground);
+  ParsePlanning(top, scene);
   if (auto e = top.Find("gravity")) scene.gravity_W = Vector3(*e);
   if (auto e = top.Find("time_step")) {
     scene.time_step_s = Number(*e);

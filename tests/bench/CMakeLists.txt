@@ -41,3 +41,18 @@ if(TARGET physics_bench)
     message(STATUS "MuJoCo not found: physics_bench measures Bullet only")
   endif()
 endif()
+
+# collision_bench times FCL as the peer of Bullet's distance queries (Debian's libfcl-dev, installed
+# by scripts/setup.sh). FCL's pkg-config file forces -std=c++11, so the library is found by hand.
+if(TARGET collision_bench)
+  find_library(RINGTOSS_FCL_LIBRARY fcl)
+  find_library(RINGTOSS_CCD_LIBRARY ccd)
+  find_path(RINGTOSS_FCL_INCLUDE_DIR fcl/fcl.h)
+  if(RINGTOSS_FCL_LIBRARY AND RINGTOSS_CCD_LIBRARY AND RINGTOSS_FCL_INCLUDE_DIR)
+    target_include_directories(collision_bench SYSTEM PRIVATE ${RINGTOSS_FCL_INCLUDE_DIR})
+    target_link_libraries(collision_bench PRIVATE ${RINGTOSS_FCL_LIBRARY} ${RINGTOSS_CCD_LIBRARY})
+  else()
+    message(STATUS "FCL not found: collision_bench is not built")
+    set_target_properties(collision_bench PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
+endif()
