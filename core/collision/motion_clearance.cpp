@@ -146,6 +146,7 @@ ClearanceReport CheckMotionClearance(const CollisionModel& model, const RobotMod
   struct Pair {
     int a, b;
     bool with_thrown, resting_support, finger;
+    bool gripper = false;  // a finger or a link rigid with the hand, against the thrown object
   };
   std::vector<Pair> pairs;
   const auto& rb = model.robot_bodies();
@@ -157,7 +158,11 @@ ClearanceReport CheckMotionClearance(const CollisionModel& model, const RobotMod
     for (int s : model.static_bodies()) {
       if (!model.IsAllowed(rb[i], s)) pairs.push_back({rb[i], s, false, false, false});
     }
-    if (!m.skip_thrown) pairs.push_back({rb[i], thrown, true, false, IsFinger(robot, bodies[rb[i]].link)});
+    if (!m.skip_thrown) {
+      const bool finger = IsFinger(robot, bodies[rb[i]].link);
+      const bool palm = m.held && bodies[rb[i]].rigid_group == model.RigidGroupOfLink(m.held->hand_link);
+      pairs.push_back({rb[i], thrown, true, false, finger, finger || palm});
+    }
   }
   for (int s : m.skip_thrown ? std::vector<int>{} : model.static_bodies()) {
     const bool resting =
@@ -167,7 +172,7 @@ ClearanceReport CheckMotionClearance(const CollisionModel& model, const RobotMod
 
   ClearanceReport report;
   std::vector<bool> pair_used(pairs.size(), false);
-  const double thr = m.threshold_m;
+  std::vector<double> threshold(pairs.size(), m.threshold_m);
   // Finger speed from the path's slopes (per segment below).
   for (const MotionSegment& seg : m.segments) {
     SegmentClearance sc;
@@ -202,10 +207,13 @@ ClearanceReport CheckMotionClearance(const CollisionModel& model, const RobotMod
     std::vector<double> speed(pairs.size(), 0.0);
     for (size_t p = 0; p < pairs.size(); ++p) {
       const Pair& pr = pairs[p];
+      threshold[p] = m.threshold_m;
       if (pr.with_thrown) {
         if (flying) continue;
         if (pr.finger && m.held && t_mid >= m.held->grasp_start_s) continue;
         if (pr.resting_support && (!m.held || t_mid < m.held->lifted_s)) continue;
+        // The gripper closes in on what it grasps: from the approach it must only not touch it.
+        if (pr.gripper && m.held && t_mid >= m.held->approach_s && t_mid < m.held->release_s) threshold[p] = 0.0;
       }
       const std::vector<Lever> none;
       auto chain = [&](int b) -> const std::vector<Lever>& {
@@ -248,6 +256,7 @@ ClearanceReport CheckMotionClearance(const CollisionModel& model, const RobotMod
         const double bound_m = SphereBound(model, pr.a, Xa, pr.b, Xb);
         double d_m = bound_m;
         // Far apart: the spheres' bound is enough to advance (no query).
+        const double thr = threshold[p];
         const bool exact = bound_m < thr + 0.05 || bound_m < sc.min.distance_m;
         if (exact) {
           const BodyDistance d = model.Distance(pr.a, Xa, pr.b, Xb);

@@ -12,8 +12,10 @@
 // speeds (sampled at the step) times the lever of every joint between the two bodies.
 //
 // What is checked when: robot links against the static scene and (pairs not allowed) each other,
-// the whole motion; the thrown object against the robot until the release (the finger links only
-// until the close starts: from then they grasp it) and against the static scene until the release,
+// the whole motion; the thrown object against the robot until the release (the gripper — fingers
+// and the links rigid with the hand — with threshold 0 from the approach: it must not touch what
+// it is about to grasp; the fingers not at all from the close: they grasp it) and against the
+// static scene until the release,
 // except what it rests on at the start (the platform), until it has been lifted. After the release
 // the flight check of the planner covers the object (toss_plan.h).
 
@@ -34,6 +36,9 @@ namespace ringtoss {
 struct HeldObjectSchedule {
   int hand_link = -1;
   Eigen::Isometry3d X_LH = Eigen::Isometry3d::Identity();  // the object's frame in the hand while held
+  // The gripper approaches it: from here to the release the gripper (fingers and the links rigid
+  // with the hand) must only not touch it (threshold 0), as it closes in by design.
+  double approach_s = 0.0;
   double grasp_start_s = 0.0;  // the fingers close on it: from here they may touch it
   double attached_s = 0.0;     // it moves with the hand from here
   double lifted_s = 0.0;       // until here it may touch what it rests on

@@ -183,6 +183,11 @@ struct PhysicsWorld::Impl {
   std::unique_ptr<btMultiBodyGearConstraint> finger_gear;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
   std::unique_ptr<btMultiBodyFixedConstraint> weld;  // the ideal grasp of the thrown object, while it holds
+  // The weld's link and the thrown body's frame in it: after every step the body is put exactly
+  // there, moving with the link (the constraint alone, solved at the velocity level, lets it lag
+  // tens of micrometres on the throw's arc).
+  int weld_link = -1;
+  Eigen::Isometry3d X_LWelded = Eigen::Isometry3d::Identity();
 
   RingCollisionShape ring_shape;
   std::unique_ptr<btRigidBody> ring;
@@ -531,6 +536,8 @@ void PhysicsWorld::WeldThrownToLink(int link) {
       ToBt(Eigen::Matrix3d(X_BC.linear())), btMatrix3x3::getIdentity());
   s.weld->setMaxAppliedImpulse(1e6);
   s.world->addMultiBodyConstraint(s.weld.get());
+  s.weld_link = link;
+  s.X_LWelded = ThrownPoseInLink(link);
   if (s.direct_solver) s.direct_solver->set_iterative_only(true);
 }
 
@@ -857,6 +864,18 @@ void PhysicsWorld::Step(int steps) {
       SetThrownState(thrown_before);
       throw SimulationError("simulation blew up at t = " + Fmt(time_s_ + h) + " s: " + failure +
                             "; stopped, state kept at t = " + Fmt(time_s_) + " s");
+    }
+    if (s.weld) {
+      const Eigen::Isometry3d X_WL = ComputeLinkPose(model, q_after, s.weld_link, s.scene.robot.X_WBase);
+      const Eigen::Vector3d p_LB = s.X_LWelded.translation();
+      const Eigen::Matrix<double, 6, Eigen::Dynamic> J =
+          ComputeGeometricJacobian(model, q_after, s.weld_link, p_LB, s.scene.robot.X_WBase);
+      const Eigen::Matrix<double, 6, 1> V = J * qd_after;
+      BodyState held;
+      held.X_WB = X_WL * s.X_LWelded;
+      held.v_WB = V.head<3>();
+      held.w_WB = V.tail<3>();
+      SetThrownState(held);
     }
     applied_efforts_ = tau;
     time_s_ += h;

@@ -143,7 +143,8 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
     std::vector<ThrowPlan> found;
     // The throw about +axis (direction +1: counter-clockwise seen along it) or −axis, with the
     // release posture IK finds from `seed` (the elbow it lands on); nullopt with why_not set.
-    auto make_plan = [&](double direction, const Eigen::VectorXd& seed) -> std::optional<ThrowPlan> {
+    auto make_plan = [&](double direction, const Eigen::VectorXd& seed,
+                         double travel_cap_rad = kDefaultMaxTravel_rad) -> std::optional<ThrowPlan> {
       note();
       stage = 0;
       // The axis as posed at the seed; joints before this one do not move during the throw, so it
@@ -223,7 +224,7 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
                   " to stop, the follow-through needs " + Deg(stop_rad);
         return std::nullopt;
       }
-      double travel_rad = options.travel_rad.value_or(std::min(room_back_rad, kDefaultMaxTravel_rad));
+      double travel_rad = options.travel_rad.value_or(std::min(room_back_rad, travel_cap_rad));
       if (!options.ignore_limits && travel_rad > room_back_rad + 1e-12) {
         why_not = "a travel of " + Deg(travel_rad) + " from the release at " + Deg(q_r(qj)) + " would pass " +
                   joint.name + "'s limit (room " + Deg(room_back_rad) + ")";
@@ -338,17 +339,33 @@ ThrowPlan PlanCircularThrow(const ThrowContext& context, const CircularThrowOpti
     // The whole toss was refused for every plan here (its clearance, or a limit of the moves
     // around the throw): the arm is redundant, so try the same release with the elbow elsewhere
     // (IK seeded with the elbow joint turned), the nearest turn first.
-    if (!found.empty() && context.candidate_filter && elbow_q >= 0) {
-      for (double turn_rad : options.elbow_turns_rad) {
+    // Shorter run-ups first (the same posture, a shorter sweep: it may pass beside the platform
+    // rather than over it), then the elbow elsewhere.
+    struct Alternative {
+      double travel_cap_rad;
+      double elbow_turn_rad;
+    };
+    std::vector<Alternative> alternatives;
+    if (!options.travel_rad) {
+      for (double cap : options.shorter_travels_rad) alternatives.push_back({cap, 0.0});
+    }
+    if (elbow_q >= 0) {
+      for (double turn : options.elbow_turns_rad) alternatives.push_back({kDefaultMaxTravel_rad, turn});
+    }
+    if (!found.empty() && context.candidate_filter) {
+      for (const Alternative& alt : alternatives) {
         for (double direction : {+1.0, -1.0}) {
           Eigen::VectorXd seed = context.q_seed;
-          seed(elbow_q) += turn_rad;
+          if (alt.elbow_turn_rad != 0.0) seed(elbow_q) += alt.elbow_turn_rad;
           note();
-          std::optional<ThrowPlan> plan = make_plan(direction, seed);
+          std::optional<ThrowPlan> plan = make_plan(direction, seed, alt.travel_cap_rad);
           if (!plan) continue;
           // The same posture as before: nothing new to try.
           bool seen = false;
-          for (const ThrowPlan& f : found) seen = seen || (f.q_release - plan->q_release).cwiseAbs().maxCoeff() < 1e-3;
+          for (const ThrowPlan& f : found) {
+            seen = seen || ((f.q_release - plan->q_release).cwiseAbs().maxCoeff() < 1e-3 &&
+                            (f.q_start - plan->q_start).cwiseAbs().maxCoeff() < 1e-3);
+          }
           if (seen) continue;
           stage = 4;
           why_not = context.candidate_filter(*plan);

@@ -40,6 +40,8 @@ struct CircularThrowOptions {
   bool ignore_limits = false;
   // When the whole toss around a release is refused (candidate_filter), the same release is tried
   // with IK seeded with this joint turned by each of these (the elbow elsewhere on its circle).
+  // Before that, with these shorter travels (the default travel only; a larger acceleration).
+  std::vector<double> shorter_travels_rad = {2.0944, 1.5708, 1.0472};  // 120, 90, 60 deg
   std::string elbow_joint_name = "iiwa_joint_3";
   std::vector<double> elbow_turns_rad = {0.6, -0.6, 1.2, -1.2};
   double ik_timeout_ms = 1000.0;  // per IK solve, a backstop: each solve makes at most 40 attempts

@@ -71,7 +71,9 @@ MotionToCheck TossPlanMotion(const Scene& scene, const RobotModel& robot, const 
   held.hand_link = plan.grasp.held_in_hand.link;
   held.X_LH = plan.grasp.held_in_hand.X_LF;
   for (const PlanSegment& s : plan.segments) {
-    if (s.phase == "close") {
+    if (s.phase == "grasp") {
+      held.approach_s = s.start_time_s;
+    } else if (s.phase == "close") {
       held.grasp_start_s = s.start_time_s;
       held.attached_s = s.end_time_s;
     } else if (s.phase == "lift") {

@@ -364,7 +364,8 @@ ThrowPlan PlanThrow(const ThrowContext& context, const TossPlanOptions& options)
 }
 
 TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
-                          const GraspPlan& grasp, const ThrowPlan& throw_plan, const TossPlanOptions& options) {
+                          const GraspPlan& grasp, const ThrowPlan& throw_plan, const TossPlanOptions& options,
+                          AssemblyCache* cache) {
   const double fv = options.move_velocity_fraction, fa = options.move_acceleration_fraction;
   if (!(fv > 0.0 && fv <= 1.0) || !(fa > 0.0 && fa <= 1.0)) {
     throw InputError("move limit fractions must be in (0, 1]");
@@ -390,7 +391,22 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
                            const Eigen::VectorXd& q_from, const Eigen::VectorXd& q_to) {
     const double T = std::max(PathLength(X_WFrom, X_WTo) / options.approach_speed_mps,
                               b.MoveDuration(b.Arm(q_from), b.Arm(q_to), fv, fa));
-    b.Through(StraightLine(robot, scene, grasp, X_WFrom, X_WTo, q_from, q_to, 4, b), T);
+    const AssemblyCache::Straight* known = nullptr;
+    if (cache) {
+      for (const AssemblyCache::Straight& m : cache->straights) {
+        if (m.q_from == q_from && m.q_to == q_to) known = &m;
+      }
+    }
+    if (!known) {
+      AssemblyCache::Straight m{q_from, q_to, StraightLine(robot, scene, grasp, X_WFrom, X_WTo, q_from, q_to, 4, b)};
+      if (!cache) {
+        b.Through(m.waypoints_arm, T);
+        return;
+      }
+      cache->straights.push_back(std::move(m));
+      known = &cache->straights.back();
+    }
+    b.Through(known->waypoints_arm, T);
   };
 
   // A move between two rests: straight in joint space when that keeps the clearance, else around
@@ -409,16 +425,35 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
     query.hand_link = grasp.held_in_hand.link;
     query.X_LH = grasp.held_in_hand.X_LF;
     query.min_clearance_m = options.min_clearance_m;
-    std::vector<Eigen::VectorXd> waypoints{b.Arm(q_from), b.Arm(q_to)};
-    if (!TransitMoveClear(query, q_from, q_to)) {
-      const std::optional<TransitResult> r = PlanTransit(query, options.transit);
-      if (!r) {
-        throw PlanError(std::string("no move ") + what + " keeps " + ShortestText(options.min_clearance_m) +
-                        " m of clearance (OMPL RRTConnect found no path)");
+    const AssemblyCache::Transit* known = nullptr;
+    if (cache) {
+      for (const AssemblyCache::Transit& t : cache->transits) {
+        if (t.holding == holding && t.q_from == q_from && t.q_to == q_to) known = &t;
       }
-      waypoints = r->waypoints_arm;
+    }
+    AssemblyCache::Transit planned{q_from, q_to, holding, {b.Arm(q_from), b.Arm(q_to)}, false, 0.0};
+    if (!known) {
+      if (!TransitMoveClear(query, q_from, q_to)) {
+        const std::optional<TransitResult> r = PlanTransit(query, options.transit);
+        if (r) {
+          planned.waypoints_arm = r->waypoints_arm;
+          planned.repaired = true;
+          planned.duration_s = r->duration_s;
+        } else {
+          planned.waypoints_arm.clear();
+        }
+      }
+      if (cache) cache->transits.push_back(planned);
+      known = &planned;
+    }
+    if (known->waypoints_arm.empty()) {
+      throw PlanError(std::string("no move ") + what + " keeps " + ShortestText(options.min_clearance_m) +
+                      " m of clearance (OMPL RRTConnect found no path)");
+    }
+    const std::vector<Eigen::VectorXd> waypoints = known->waypoints_arm;
+    if (known->repaired) {
       ++plan.transit_repairs;
-      plan.transit_repair_durations_s.push_back(r->duration_s);
+      plan.transit_repair_durations_s.push_back(known->duration_s);
     }
     for (size_t i = 1; i < waypoints.size(); ++i) {
       b.Rest(b.now_s() + std::max(kMinMoveDuration_s, b.MoveDuration(waypoints[i - 1], waypoints[i], fv, fa)), waypoints[i]);
@@ -548,8 +583,11 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
     for (int k : FingerQIndices(robot, grasp.hand_link)) {
       q_open(k) = robot.joints()[robot.movable_joints()[k]].limits.upper;
     }
-    size_t chosen = order.front();
+    std::optional<size_t> chosen;
+    ClearanceEvent nearest_scene;  // of the options tried, for the refusal
     for (size_t i : order) {
+      // The hand must stay off the flying ring (the flight check), then clear of the scene.
+      if (!(tried[i].ring_clearance_m > 0.0)) break;
       std::vector<TrajectoryKnot> tail;
       for (const TrajectoryKnot& k : tried[i].knots.knots()) {
         if (k.t_s >= plan.release_time_s - 1e-12) {
@@ -568,15 +606,28 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
       m.time_step_s = options.time_step_s;
       m.threshold_m = options.min_clearance_m;
       m.skip_thrown = true;
-      if (!CheckMotionClearance(collision_model, robot, m).first_violation.found()) {
+      const ClearanceReport r = CheckMotionClearance(collision_model, robot, m);
+      if (!r.first_violation.found()) {
         chosen = i;
         break;
       }
+      if (!nearest_scene.found()) nearest_scene = r.first_violation;
     }
-    plan.drop_away_backoff_mps2 = tried[chosen].backoff_mps2;
-    plan.drop_away_fall_fraction = tried[chosen].fall_fraction;
-    plan.follow_through_clearance_m = tried[chosen].ring_clearance_m;
-    b = std::move(tried[chosen].knots);
+    if (!chosen) {
+      const Option& best = tried[order.front()];
+      if (!(best.ring_clearance_m > 0.0)) {
+        throw PlanError("no follow-through keeps the hand off the flying " + std::string(ThrownObjectName(scene.game)) +
+                        " (best " + FixedText(best.ring_clearance_m) + " m)");
+      }
+      throw PlanError("no follow-through that keeps the hand off the flying " + std::string(ThrownObjectName(scene.game)) +
+                      " keeps the clearance: " + nearest_scene.name_a + " within " + FixedText(nearest_scene.distance_m) +
+                      " m of " + nearest_scene.name_b + " at t = " + FixedText(nearest_scene.t_s) + " s (minimum clearance " +
+                      ShortestText(options.min_clearance_m) + " m)");
+    }
+    plan.drop_away_backoff_mps2 = tried[*chosen].backoff_mps2;
+    plan.drop_away_fall_fraction = tried[*chosen].fall_fraction;
+    plan.follow_through_clearance_m = tried[*chosen].ring_clearance_m;
+    b = std::move(tried[*chosen].knots);
   }
   close_segment();
   plan.end_time_s = b.now_s();
@@ -619,9 +670,22 @@ TossPlan PlanThrowAndAssemble(const Scene& scene, const RobotModel& robot, const
       // A throw is taken only if the whole toss around it can be assembled: within the limits,
       // clear of the scene and the robot itself.
       std::optional<TossPlan> assembled;
+      AssemblyCache cache;
+      const CollisionModel model(scene, robot);
       context.candidate_filter = [&](const ThrowPlan& t) -> std::string {
+        // The throw's start posture first (one configuration, the ring held): most refusals.
+        ConfigurationQuery held;
+        held.X_WThrown = HeldPoseInHand(context, t.q_start);
+        held.thrown_touches_fingers = true;
+        held.hand_link = grasp.held_in_hand.link;
+        held.stop_below_m = options.min_clearance_m;
+        const ClearanceEvent e = ConfigurationClearance(model, robot, t.q_start, scene.robot.X_WBase, held);
+        if (e.found() && e.distance_m < options.min_clearance_m) {
+          return "the throw's start posture brings " + e.name_a + " within " + FixedText(e.distance_m) + " m of " +
+                 e.name_b + " (minimum clearance " + ShortestText(options.min_clearance_m) + " m)";
+        }
         try {
-          assembled = AssembleTossPlan(scene, robot, q_start, grasp, t, options);
+          assembled = AssembleTossPlan(scene, robot, q_start, grasp, t, options, &cache);
           return "";
         } catch (const PlanError& e) {
           assembled.reset();
@@ -629,7 +693,8 @@ TossPlan PlanThrowAndAssemble(const Scene& scene, const RobotModel& robot, const
         }
       };
       const ThrowPlan throw_plan = PlanThrow(context, options);
-      TossPlan plan = assembled ? std::move(*assembled) : AssembleTossPlan(scene, robot, q_start, grasp, throw_plan, options);
+      TossPlan plan =
+          assembled ? std::move(*assembled) : AssembleTossPlan(scene, robot, q_start, grasp, throw_plan, options, &cache);
       if (!best || plan.follow_through_clearance_m > best->follow_through_clearance_m) best = std::move(plan);
     } catch (const PlanError& e) {
       if (!first_error) first_error = e;

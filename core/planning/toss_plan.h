@@ -108,10 +108,30 @@ std::vector<int> ArmQIndices(const RobotModel& robot);
 
 ThrowPlan PlanThrow(const ThrowContext& context, const TossPlanOptions& options);
 
+// What the assemblies of one grasp's throw candidates share: the collision model and the transit
+// moves already planned (the move to the pregrasp is the same for every throw).
+struct AssemblyCache {
+  struct Transit {
+    Eigen::VectorXd q_from, q_to;
+    bool holding = false;
+    std::vector<Eigen::VectorXd> waypoints_arm;
+    bool repaired = false;
+    double duration_s = 0.0;
+  };
+  std::vector<Transit> transits;
+  // The straight moves of the hand (approach and lift) as IK waypoints.
+  struct Straight {
+    Eigen::VectorXd q_from, q_to;
+    std::vector<Eigen::VectorXd> waypoints_arm;
+  };
+  std::vector<Straight> straights;
+};
+
 // Puts grasp and throw together into the whole toss from q_start. Throws PlanError for a limit
 // the trajectory would break (unless options.ignore_limits).
 TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
-                          const GraspPlan& grasp, const ThrowPlan& throw_plan, const TossPlanOptions& options);
+                          const GraspPlan& grasp, const ThrowPlan& throw_plan, const TossPlanOptions& options,
+                          AssemblyCache* cache = nullptr);
 
 // PlanThrow and AssembleTossPlan for the grasp, for options.grasp_style or (nullopt) for both
 // styles, keeping the larger follow-through clearance. Throws the first style's error when none

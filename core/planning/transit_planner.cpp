@@ -23,9 +23,7 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-// Motions are checked to within this much of the clearance (the plan's own check, at the
-// simulation's step, is the final word), and planned with this much to spare.
-constexpr double kMotionSlack_m = 5e-4;
+// Planned with this much to spare (the plan's own check is the final word).
 constexpr double kPlanningMargin_m = 1e-3;
 
 // Draws from its own generator, so that a search is the same on every run and thread.
@@ -62,8 +60,7 @@ class SeededSampler : public ob::StateSampler {
 // The clearance of a configuration for the query, and the straight-line motion check.
 class TransitChecker {
  public:
-  explicit TransitChecker(const TransitQuery& q)
-      : q_(q), levers_(JointLeverBounds(*q.model, *q.robot, q.holding ? q.hand_link : -1, q.X_LH)) {}
+  explicit TransitChecker(const TransitQuery& q) : q_(q) {}
 
   double Clearance(const Eigen::VectorXd& q_full, double stop_below_m) const {
     ++checks_;
@@ -79,24 +76,45 @@ class TransitChecker {
   }
   bool Valid(const Eigen::VectorXd& q_full, double thr_m) const { return Clearance(q_full, thr_m) >= thr_m; }
 
-  // Conservative advancement from a to b: no pair closes more than (d − thr) between checks.
+  // The straight line from a to b as a motion (linear in time over 1 s) for CheckMotionClearance:
+  // conservative advancement per pair, each at its own speed bound.
   bool MotionClear(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double thr_m) const {
-    const Eigen::VectorXd dq = b - a;
-    const double v = 2.0 * dq.cwiseAbs().dot(levers_);  // m per unit of the path parameter
-    double s = 0.0;
-    for (;;) {
-      const Eigen::VectorXd q = a + s * dq;
-      const double d = Clearance(q, thr_m);
-      if (d < thr_m) return false;
-      if (s >= 1.0 || v <= 0.0) return true;
-      s = std::min(1.0, s + std::max(d - thr_m, kMotionSlack_m) / v);
+    ++checks_;
+    const RobotModel& robot = *q_.robot;
+    std::vector<std::string> names;
+    for (int k : q_.arm_q_indices) names.push_back(robot.joints()[robot.movable_joints()[k]].name);
+    const int n = static_cast<int>(q_.arm_q_indices.size());
+    TrajectoryKnot k0, k1;
+    k0.q.resize(n);
+    k1.q.resize(n);
+    for (int i = 0; i < n; ++i) {
+      k0.q(i) = a(q_.arm_q_indices[i]);
+      k1.q(i) = b(q_.arm_q_indices[i]);
     }
+    k0.qd = k1.qd = k1.q - k0.q;  // cubic Hermite with these is the straight line
+    k1.t_s = 1.0;
+    const JointTrajectory line(robot, names, {k0, k1});
+    MotionToCheck m;
+    m.arm = &line;
+    m.q_other = a;
+    if (q_.holding) {
+      HeldObjectSchedule held;
+      held.hand_link = q_.hand_link;
+      held.X_LH = q_.X_LH;
+      held.approach_s = held.grasp_start_s = held.attached_s = held.lifted_s = -1.0;
+      held.release_s = 2.0;
+      m.held = held;
+    }
+    m.segments = {{"transit", 0.0, 1.0}};
+    m.X_WBase = q_.X_WBase;
+    m.time_step_s = 1.0;
+    m.threshold_m = thr_m;
+    return !CheckMotionClearance(*q_.model, robot, m).first_violation.found();
   }
   long long checks() const { return checks_; }
 
  private:
   const TransitQuery& q_;
-  Eigen::VectorXd levers_;
   mutable long long checks_ = 0;
 };
 

@@ -158,6 +158,7 @@ TEST(MotionClearanceTest, DrivesTheIiwaIntoThePlatform) {
   m.X_WBase = loaded.scene.robot.X_WBase;
   m.time_step_s = 0.001;
   m.threshold_m = 0.0;
+  m.skip_thrown = true;  // the ring on the platform would be hit first
   const ClearanceReport r = CheckMotionClearance(model, robot, m);
   ASSERT_TRUE(r.first_violation.found());
   EXPECT_EQ(r.first_violation.name_b, "platform");

@@ -218,6 +218,7 @@ TEST(TrialsTest, SummaryCountsAndStatistics) {
     t.result.status = status;
     t.result.landing_error_m = error;
     t.result.on_target = on_target;
+    t.result.success = on_target;
     r.trials.push_back(t);
   };
   add(TrialStatus::kRan, 0.0005, true);
@@ -227,20 +228,25 @@ TEST(TrialsTest, SummaryCountsAndStatistics) {
   add(TrialStatus::kRan, std::nan(""), false);
   add(TrialStatus::kPlanFailed, 0, false);
   add(TrialStatus::kRan, 0.5, false, false);  // not done: left out
+  // Over the peg, but the arm pressed on the platform: a miss.
+  add(TrialStatus::kRan, 0.0004, true);
+  r.trials.back().result.success = false;
+  r.trials.back().result.robot_scene_contact = true;
   const TrialsSummary s = Summarize(r);
-  EXPECT_EQ(s.done, 6u);
+  EXPECT_EQ(s.done, 7u);
   EXPECT_EQ(s.successes, 3u);
-  EXPECT_EQ(s.misses, 2u);
+  EXPECT_EQ(s.misses, 3u);
+  EXPECT_EQ(s.robot_scene_contacts, 1u);
   EXPECT_EQ(s.plan_failures, 1u);
-  EXPECT_DOUBLE_EQ(s.success_rate, 0.5);
-  EXPECT_EQ(s.landed, 4u);
-  EXPECT_DOUBLE_EQ(s.median_m, 0.5 * (0.0010 + 0.0030));
-  EXPECT_DOUBLE_EQ(s.mean_m, (0.0005 + 0.0030 + 0.0200 + 0.0010) / 4);
-  EXPECT_DOUBLE_EQ(s.p90_m, 0.0200);  // nearest rank: ceil(0.9 * 4) = 4th
+  EXPECT_DOUBLE_EQ(s.success_rate, 3.0 / 7.0);
+  EXPECT_EQ(s.landed, 5u);
+  EXPECT_DOUBLE_EQ(s.median_m, 0.0010);
+  EXPECT_DOUBLE_EQ(s.mean_m, (0.0005 + 0.0030 + 0.0200 + 0.0010 + 0.0004) / 5);
+  EXPECT_DOUBLE_EQ(s.p90_m, 0.0200);  // nearest rank: ceil(0.9 * 5) = 5th
   EXPECT_DOUBLE_EQ(s.max_m, 0.0200);
-  // Bins [0,1) [1,2) [2,5) [5,10) [10,20) [20,50) ... mm: 0.5 | 1.0 | 3.0 | - | - | 20.
+  // Bins [0,1) [1,2) [2,5) [5,10) [10,20) [20,50) ... mm: 0.4 0.5 | 1.0 | 3.0 | - | - | 20.
   ASSERT_EQ(s.histogram.size(), 8u);
-  EXPECT_EQ(s.histogram[0], 1u);
+  EXPECT_EQ(s.histogram[0], 2u);
   EXPECT_EQ(s.histogram[1], 1u);
   EXPECT_EQ(s.histogram[2], 1u);
   EXPECT_EQ(s.histogram[5], 1u);

@@ -58,11 +58,13 @@ TEST_F(TossSafetyTest, ThePlanKeepsItsClearanceOnADenseScan) {
     const JointSample s = traj.Sample(t);
     for (int j = 0; j < traj.num_joints(); ++j) q(traj.q_indices()[j]) = s.q(j);
     ConfigurationQuery query;
-    query.thrown = t >= m.held->attached_s;  // before, the fingers straddle it by design
+    // Before the lift the fingers straddle the ring and it rests on the platform, by design.
+    query.thrown = t >= m.held->lifted_s;
     if (query.thrown) {
       query.X_WThrown = ComputeLinkPose(loaded_->robot, q, m.held->hand_link, m.X_WBase) * m.held->X_LH;
       query.thrown_touches_fingers = true;
     }
+    if (t >= p.release_command_time_s) break;  // the fingers open: the flight check's business
     scan_min = std::min(scan_min, ConfigurationClearance(model, loaded_->robot, q, m.X_WBase, query).distance_m);
   }
   // The scan (with the fingers at q_start's) never goes below the check's threshold either.
