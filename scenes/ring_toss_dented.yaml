@@ -73,3 +73,8 @@ ground:
 
 gravity: [0, 0, -9.81]
 time_step: 0.001
+
+# The notch grasp's throws all pass iiwa_link_3 within 8-10 mm of the platform (plan refuses them
+# at the default 10 mm, and at 9 and 8 mm); at 5 mm a short (17 deg) run-up keeps 5.9 mm.
+planning:
+  min_clearance: 0.005

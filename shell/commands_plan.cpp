@@ -58,6 +58,8 @@ void PrintPlan(std::ostream& out, const TossPlan& p, const RobotModel& robot, Ga
     out << "clearance_m: " << s.segment.phase << " " << ClearanceText(s.min) << "\n";
   }
   out << "clearance.minimum_m: " << ClearanceText(p.clearance.min) << "\n";
+  out << "clearance.gripper_to_" << ThrownObjectName(game) << "_m: " << ClearanceText(p.clearance.gripper_min)
+      << " (from the approach; it must only not touch)\n";
   if (t.circle) {
     const ThrowCircle& c = *t.circle;
     out << "circle.joint: " << c.joint_name << "\n"

@@ -257,12 +257,16 @@ ClearanceReport CheckMotionClearance(const CollisionModel& model, const RobotMod
         double d_m = bound_m;
         // Far apart: the spheres' bound is enough to advance (no query).
         const double thr = threshold[p];
-        const bool exact = bound_m < thr + 0.05 || bound_m < sc.min.distance_m;
+        const bool exact = bound_m < thr + 0.05 || bound_m < sc.min.distance_m || thr < m.threshold_m;
         if (exact) {
           const BodyDistance d = model.Distance(pr.a, Xa, pr.b, Xb);
           ++report.distance_queries;
           d_m = d.distance_m;
-          if (d_m < sc.min.distance_m) sc.min = MakeEvent(model, pr.a, pr.b, t, d);
+          if (thr < m.threshold_m) {  // the gripper closing in: reported apart
+            if (d_m < report.gripper_min.distance_m) report.gripper_min = MakeEvent(model, pr.a, pr.b, t, d);
+          } else if (d_m < sc.min.distance_m) {
+            sc.min = MakeEvent(model, pr.a, pr.b, t, d);
+          }
           if (d_m < thr && !report.first_violation.found()) report.first_violation = MakeEvent(model, pr.a, pr.b, t, d);
         } else {
           ++report.bound_queries;

@@ -81,7 +81,9 @@ struct SegmentClearance {
 
 struct ClearanceReport {
   std::vector<SegmentClearance> segments;
-  ClearanceEvent min;  // over the whole motion
+  ClearanceEvent min;  // over the whole motion (the pairs held to the threshold)
+  // The gripper against the object it approaches and grasps (held to 0), apart from the rest.
+  ClearanceEvent gripper_min;
   // The first time the motion comes closer than the threshold (not found(): never).
   ClearanceEvent first_violation;
   long long distance_queries = 0;  // GJK / ground queries

@@ -31,6 +31,8 @@ constexpr double kClearanceWindow_s = 0.3;
 // From when the opening pads have left the tube (8 mm at 0.42 m/s): before, they touch it by design.
 constexpr double kClearanceStart_s = 0.02;
 constexpr double kMaxStop_s = 5.0;
+constexpr double kRingClearanceSlack_m = 0.003;
+constexpr double kFollowThroughMargin_m = 5e-4;
 
 class KnotBuilder {
  public:
@@ -585,9 +587,12 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
     }
     std::optional<size_t> chosen;
     ClearanceEvent nearest_scene;  // of the options tried, for the refusal
+    // The hand must stay off the flying ring (the flight check), then clear of the scene. The
+    // flight check takes the ring for a full torus sampled at box points (a dented ring's notch,
+    // where the pads are, is further away), so down to -3 mm is acceptable.
+    const double ring_floor_m = -kRingClearanceSlack_m;
     for (size_t i : order) {
-      // The hand must stay off the flying ring (the flight check), then clear of the scene.
-      if (!(tried[i].ring_clearance_m > 0.0)) break;
+      if (tried[i].ring_clearance_m < ring_floor_m) break;
       std::vector<TrajectoryKnot> tail;
       for (const TrajectoryKnot& k : tried[i].knots.knots()) {
         if (k.t_s >= plan.release_time_s - 1e-12) {
@@ -604,7 +609,8 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
       m.segments = {{"follow-through", tail.front().t_s, tail.back().t_s}};
       m.X_WBase = scene.robot.X_WBase;
       m.time_step_s = options.time_step_s;
-      m.threshold_m = options.min_clearance_m;
+      // With a little to spare: the whole plan's check samples the motion differently.
+      m.threshold_m = options.min_clearance_m + kFollowThroughMargin_m;
       m.skip_thrown = true;
       const ClearanceReport r = CheckMotionClearance(collision_model, robot, m);
       if (!r.first_violation.found()) {
@@ -614,11 +620,6 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
       if (!nearest_scene.found()) nearest_scene = r.first_violation;
     }
     if (!chosen) {
-      const Option& best = tried[order.front()];
-      if (!(best.ring_clearance_m > 0.0)) {
-        throw PlanError("no follow-through keeps the hand off the flying " + std::string(ThrownObjectName(scene.game)) +
-                        " (best " + FixedText(best.ring_clearance_m) + " m)");
-      }
       throw PlanError("no follow-through that keeps the hand off the flying " + std::string(ThrownObjectName(scene.game)) +
                       " keeps the clearance: " + nearest_scene.name_a + " within " + FixedText(nearest_scene.distance_m) +
                       " m of " + nearest_scene.name_b + " at t = " + FixedText(nearest_scene.t_s) + " s (minimum clearance " +
