@@ -14,6 +14,7 @@ CommandTable BuildCommandTable() {
   RegisterSlipCommands(table);
   RegisterPlotCommands(table);
   RegisterExperimentCommands(table);
+  RegisterExportCommands(table);
   return table;
 }
 

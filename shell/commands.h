@@ -16,5 +16,6 @@ void RegisterPlanCommands(CommandTable& table);        // plan ..., show plan, e
 void RegisterSlipCommands(CommandTable& table);        // analyze slip, export slip
 void RegisterPlotCommands(CommandTable& table);        // plot circle|flight|joints|reach|slip|sweep|trials, analyze reach
 void RegisterExperimentCommands(CommandTable& table);  // sweep, trials
+void RegisterExportCommands(CommandTable& table);      // export trajectory, export log, export replay
 
 }  // namespace ringtoss::shell

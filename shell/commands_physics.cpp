@@ -8,6 +8,7 @@
 #include "core/errors.h"
 #include "core/physics/run_until.h"
 #include "core/trajectory/trajectory_csv.h"
+#include "core/trajectory/trajectory_json.h"
 #include "shell/commands.h"
 #include "shell/format.h"
 #include "shell/session.h"
@@ -193,7 +194,10 @@ void GripWidth(CommandContext& c) { c.session.RequireWorld().CommandGripperWidth
 void Follow(CommandContext& c) {
   PhysicsWorld& world = c.session.RequireWorld();
   const auto path = c.session.ResolvePath(c.args.word("FILE"));
-  JointTrajectory trajectory = ReadTrajectoryCsv(path, c.session.RequireScene().robot());
+  const RobotModel& robot = c.session.RequireScene().robot();
+  // The JSON that `export trajectory` writes, or the CSV (by the extension).
+  JointTrajectory trajectory = path.extension() == ".json" ? ReadTrajectoryJson(path, robot).trajectory
+                                                           : ReadTrajectoryCsv(path, robot);
   c.session.out << "following " << path.string() << ": " << trajectory.knots().size() << " knots, "
                 << trajectory.num_joints() << " joints, " << Fixed(trajectory.duration_s()) << " s from t_s "
                 << Fixed(world.time_s()) << "\n";
@@ -362,9 +366,10 @@ void RegisterPhysicsCommands(CommandTable& table) {
              .handler = GripWidth});
   table.Add({.name = "follow",
              .args = {{.name = "FILE", .kind = ArgKind::kPath}},
-             .summary = "follow a time-stamped joint trajectory (CSV) from now",
-             .help = "Format: docs/trajectory-csv.md. The arm joints named in the file track it from the\n"
-                     "current time on; afterwards they hold its last point. Run the simulation to move.",
+             .summary = "follow a time-stamped joint trajectory (CSV or JSON) from now",
+             .help = "Format: docs/trajectory-csv.md; FILE.json: the JSON 'export trajectory' writes. The arm\n"
+                     "joints named in the file track it from the current time on; afterwards they hold its\n"
+                     "last point. Run the simulation to move.",
              .handler = Follow});
 }
 

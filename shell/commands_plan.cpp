@@ -1,4 +1,5 @@
-// plan grasp, plan throw, plan, show plan, execute, toss, report, export trajectory, export flight.
+// plan grasp, plan throw, plan, show plan, execute, toss, report, export flight (export trajectory:
+// commands_export.cpp).
 // Each parses its arguments, calls core (core/planning, core/execution) and prints fixed-precision
 // `key: value` lines.
 
@@ -12,11 +13,11 @@
 #include "core/execution/miss_reason.h"
 #include "core/errors.h"
 #include "core/math/pose.h"
-#include "core/trajectory/trajectory_csv.h"
 #include "shell/commands.h"
 #include "shell/current_plan.h"
 #include "shell/format.h"
 #include "shell/plan_options.h"
+#include "shell/recorded_execution.h"
 #include "shell/session.h"
 
 namespace ringtoss::shell {
@@ -218,10 +219,9 @@ void ShowPlanCommand(CommandContext& c) {
 
 void Execute(Session& session, bool ideal_grasp) {
   const TossPlan& plan = RequireCurrentPlan(session);
-  session.ResetWorld();  // the plan starts from the scene
   ExecutionOptions options;
   options.ideal_grasp = ideal_grasp;
-  session.execution = ExecuteTossPlan(*session.world, session.scene->scene(), session.scene->robot(), plan, options);
+  ExecuteAndRecord(session, plan, options);
 }
 
 void ExecuteCommand(CommandContext& c) {
@@ -246,23 +246,6 @@ void ReportCommand(CommandContext& c) {
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-void ExportTrajectoryCommand(CommandContext& c) {
-  const TossPlan& plan = RequireCurrentPlan(c.session);
-  const std::string& file = c.args.word("FILE");
-  const std::filesystem::path path = c.session.ResolvePath(file);
-  const JointTrajectory trajectory = plan.Trajectory(c.session.scene->robot());
-  const double period_s = plan.options.time_step_s;
-  if (EndsWith(file, ".csv")) {
-    WriteTrajectoryCsv(path, trajectory, c.session.scene->scene().source_path.filename().string(), period_s);
-  } else if (EndsWith(file, ".json")) {
-    WriteTrajectoryJson(path, trajectory, period_s);
-  } else {
-    throw InputError("FILE must end in .csv or .json, got '" + file + "'");
-  }
-  c.session.out << "exported " << trajectory.knots().size() << " knots, " << Fixed(trajectory.duration_s())
-                << " s, sampled every " << Fixed(period_s) << " s to " << file << "\n";
 }
 
 void ExportFlightCommand(CommandContext& c) {
@@ -401,13 +384,6 @@ void RegisterPlanCommands(CommandTable& table) {
                      "rests (or --timeout S, default 10 s), like 'launch ring'. The landing error is then the\n"
                      "flight's alone: no grasp, no release.",
              .handler = LaunchPlannedCommand});
-  table.Add({.name = "export trajectory",
-             .args = {{.name = "FILE", .kind = ArgKind::kPath}},
-             .summary = "write the plan's joint trajectory (.csv or .json)",
-             .help = "Sampled every time step. .csv: docs/trajectory-csv.md (a # header with units and scene,\n"
-                     "time_s, phase, each arm joint's position, velocity and acceleration, the gripper\n"
-                     "command); .json: shaped like a ROS trajectory_msgs/JointTrajectory.",
-             .handler = ExportTrajectoryCommand});
   table.Add({.name = "export flight",
              .args = {{.name = "FILE", .kind = ArgKind::kPath}},
              .summary = "write the ring's state during the last execution's flight (.csv)",

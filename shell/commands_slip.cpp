@@ -13,6 +13,7 @@
 #include "shell/commands.h"
 #include "shell/current_plan.h"
 #include "shell/format.h"
+#include "shell/recorded_execution.h"
 #include "shell/session.h"
 
 namespace ringtoss::shell {
@@ -112,8 +113,7 @@ void AnalyzeSlipCommand(CommandContext& c) {
   // Everything that can fail on input before anything changes.
   const GraspDemands demands = ComputeGraspDemands(plan, state.robot(), state.scene());
   if (c.args.flag("--execute")) {
-    session.ResetWorld();
-    session.execution = ExecuteTossPlan(*session.world, state.scene(), state.robot(), plan, ExecutionOptions{});
+    ExecuteAndRecord(session, plan, ExecutionOptions{});
   }
   const GraspContactModel contact = ContactModelFromWorld(session.RequireWorld(), plan);
   SlipAnalysis analysis = EvaluateSlip(demands, contact);

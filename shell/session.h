@@ -11,6 +11,7 @@
 
 #include "core/analysis/slip_analysis.h"
 #include "core/analysis/reach_map.h"
+#include "core/execution/run_recording.h"
 #include "core/execution/toss_execution.h"
 #include "core/experiments/sweep.h"
 #include "core/experiments/trials.h"
@@ -48,6 +49,8 @@ struct Session {
   std::optional<TossPlan> plan;
   std::optional<Planned> planned_from;
   std::optional<ExecutionReport> execution;
+  // The steps of that execution (export log, export replay); set with it by ExecuteAndRecord.
+  std::optional<RunRecording> run_recording;
   // The last `analyze slip` (for `export slip` and plots of the margin over time).
   std::optional<SlipAnalysis> slip;
   // The last reach map (analyze reach), for plot reach.

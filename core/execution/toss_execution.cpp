@@ -39,10 +39,14 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
   const double t0 = world.time_s();
   report.start_time_s = t0;
   auto plan_time = [&] { return world.time_s() - t0; };
+  auto step_once = [&] {
+    world.Step();
+    if (options.after_step) options.after_step(world);
+  };
   // Steps until plan time reaches t (to within roundoff of the step grid).
   auto step_until = [&](double t_s, auto&& each_step) {
     while (plan_time() < t_s - 0.5 * h) {
-      world.Step();
+      step_once();
       each_step();
     }
   };
@@ -56,6 +60,7 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
     }
   }
   world.FollowTrajectory(JointTrajectory(robot, plan.joint_names, knots));
+  if (options.after_step) options.after_step(world);
   const int hand = plan.grasp.hand_link;
   const double grasped_at_s = SegmentEnd(plan, "close");
   step_until(grasped_at_s, [] {});
@@ -94,7 +99,7 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
   } else {
     const double give_up_s = plan_time() + kReleaseWindow_s;
     while (plan_time() < give_up_s - 0.5 * h) {
-      world.Step();
+      step_once();
       if (!world.ThrownTouches(SceneBody::kRobot)) {
         report.released = true;
         report.release_time_s = plan_time() - h;  // touched during the previous step, not this one
@@ -113,7 +118,7 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
   report.flight.push_back({plan_time(), world.thrown_state()});
   long long slow_steps = 0;
   for (long long step = 0; step < max_steps; ++step) {
-    world.Step();
+    step_once();
     const BodyState thrown = world.thrown_state();
     report.flight.push_back({plan_time(), thrown});
     samples.push_back({plan_time(), thrown.X_WB.translation()});

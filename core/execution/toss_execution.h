@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,8 @@ namespace ringtoss {
 struct ExecutionOptions {
   bool ideal_grasp = false;
   double landing_timeout_s = 5.0;  // after the release: stop when the ring rests, or after this
+  // Called once before the first step and after every step (e.g. RunRecorder, run_recording.h).
+  std::function<void(const PhysicsWorld&)> after_step;
 };
 
 // The thrown object's state at one step of its flight (after the release).

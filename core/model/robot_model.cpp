@@ -567,6 +567,46 @@ class RobotModelBuilder {
     }
   }
 
+  // A primitive (box, cylinder, sphere) at `origin`; nullopt for another type. `what` names the
+  // element in errors ("collision", "visual").
+  std::optional<CollisionShape> MakeShape(const urdf::Geometry& geometry, const urdf::Pose& origin,
+                                          const std::string& what, const std::string& link_name) const {
+    CollisionShape shape;
+    switch (geometry.type) {
+      case urdf::Geometry::BOX: {
+        const urdf::Vector3& dim = static_cast<const urdf::Box&>(geometry).dim;
+        shape.type = ShapeType::kBox;
+        shape.box_size_m = Eigen::Vector3d(dim.x, dim.y, dim.z);
+        if (!shape.box_size_m.allFinite() || !(shape.box_size_m.minCoeff() > 0.0)) {
+          FailLink(link_name, what + " box size must be positive and finite");
+        }
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
+        shape.type = ShapeType::kCylinder;
+        shape.radius_m = cylinder.radius;
+        shape.length_m = cylinder.length;
+        if (!AllFinite({cylinder.radius, cylinder.length}) || !(cylinder.radius > 0.0) || !(cylinder.length > 0.0)) {
+          FailLink(link_name, what + " cylinder radius and length must be positive and finite");
+        }
+        break;
+      }
+      case urdf::Geometry::SPHERE: {
+        shape.type = ShapeType::kSphere;
+        shape.radius_m = static_cast<const urdf::Sphere&>(geometry).radius;
+        if (!std::isfinite(shape.radius_m) || !(shape.radius_m > 0.0)) {
+          FailLink(link_name, what + " sphere radius must be positive and finite");
+        }
+        break;
+      }
+      default:
+        return std::nullopt;
+    }
+    shape.X_LS = Pose(origin, what + " origin", false, link_name);
+    return shape;
+  }
+
   Link MakeLink(const urdf::Link& urdf_link) {
     Link link;
     link.name = urdf_link.name;
@@ -587,46 +627,42 @@ class RobotModelBuilder {
         model_.notes_.push_back("link " + link.name + ": collision without geometry skipped");
         continue;
       }
-      CollisionShape shape;
       const urdf::Geometry& geometry = *collision->geometry;
-      switch (geometry.type) {
-        case urdf::Geometry::BOX: {
-          const urdf::Vector3& dim = static_cast<const urdf::Box&>(geometry).dim;
-          shape.type = ShapeType::kBox;
-          shape.box_size_m = Eigen::Vector3d(dim.x, dim.y, dim.z);
-          if (!shape.box_size_m.allFinite() || !(shape.box_size_m.minCoeff() > 0.0)) {
-            FailLink(link.name, "collision box size must be positive and finite");
-          }
-          break;
-        }
-        case urdf::Geometry::CYLINDER: {
-          const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
-          shape.type = ShapeType::kCylinder;
-          shape.radius_m = cylinder.radius;
-          shape.length_m = cylinder.length;
-          if (!AllFinite({cylinder.radius, cylinder.length}) || !(cylinder.radius > 0.0) || !(cylinder.length > 0.0)) {
-            FailLink(link.name, "collision cylinder radius and length must be positive and finite");
-          }
-          break;
-        }
-        case urdf::Geometry::SPHERE: {
-          shape.type = ShapeType::kSphere;
-          shape.radius_m = static_cast<const urdf::Sphere&>(geometry).radius;
-          if (!std::isfinite(shape.radius_m) || !(shape.radius_m > 0.0)) {
-            FailLink(link.name, "collision sphere radius must be positive and finite");
-          }
-          break;
-        }
-        case urdf::Geometry::MESH:
-          model_.notes_.push_back("link " + link.name + ": mesh collision skipped (" +
-                                  static_cast<const urdf::Mesh&>(geometry).filename + ")");
-          continue;
-        default:
-          model_.notes_.push_back("link " + link.name + ": collision of unknown type skipped");
-          continue;
+      if (geometry.type == urdf::Geometry::MESH) {
+        model_.notes_.push_back("link " + link.name + ": mesh collision skipped (" +
+                                static_cast<const urdf::Mesh&>(geometry).filename + ")");
+        continue;
       }
-      shape.X_LS = Pose(collision->origin, "collision origin", false, link.name);
-      link.collisions.push_back(shape);
+      std::optional<CollisionShape> shape = MakeShape(geometry, collision->origin, "collision", link.name);
+      if (!shape) {
+        model_.notes_.push_back("link " + link.name + ": collision of unknown type skipped");
+        continue;
+      }
+      link.collisions.push_back(*shape);
+    }
+    // Visuals: primitives as they are; a mesh is kept by name only (a drawer shows the link's
+    // collision shapes instead, and says so).
+    for (const urdf::VisualSharedPtr& visual : urdf_link.visual_array) {
+      if (!visual || !visual->geometry) continue;
+      const urdf::Geometry& geometry = *visual->geometry;
+      if (geometry.type == urdf::Geometry::MESH) {
+        link.mesh_visuals.push_back(static_cast<const urdf::Mesh&>(geometry).filename);
+        continue;
+      }
+      std::optional<CollisionShape> shape = MakeShape(geometry, visual->origin, "visual", link.name);
+      if (!shape) continue;
+      VisualShape drawn;
+      drawn.shape = *shape;
+      if (visual->material) {
+        const urdf::Color& c = visual->material->color;
+        const Eigen::Vector4d rgba(c.r, c.g, c.b, c.a);
+        // urdfdom leaves a material without <color> at 0 0 0 0: keep the default then.
+        if (rgba.allFinite() && rgba.minCoeff() >= 0.0 && rgba.maxCoeff() <= 1.0 && rgba(3) > 0.0) {
+          drawn.rgba = rgba;
+          drawn.has_color = true;
+        }
+      }
+      link.visuals.push_back(drawn);
     }
     return link;
   }

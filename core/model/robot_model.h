@@ -1,6 +1,6 @@
 #pragma once
 // A robot's kinematic tree, built from a URDF through urdfdom: links, joints, limits,
-// inertials and collision primitives. Frames: every URDF link is a frame (links attached
+// inertials, collision and visual primitives. Frames: every URDF link is a frame (links attached
 // by fixed joints are the "fixed frames"). Kinematics lives in core/kinematics/.
 //
 // Positions q: one entry per movable joint (revolute, continuous, prismatic), in tree
@@ -63,12 +63,21 @@ struct CollisionShape {
   Eigen::Isometry3d X_LS = Eigen::Isometry3d::Identity();  // shape frame in the link frame
 };
 
+// A visual primitive: the geometry (the collision primitives' types) and its colour.
+struct VisualShape {
+  CollisionShape shape;
+  Eigen::Vector4d rgba{0.7, 0.7, 0.7, 1.0};  // red, green, blue, alpha in [0, 1]
+  bool has_color = false;                    // the URDF gave a <material> colour
+};
+
 struct Link {
   std::string name;
   int parent_joint = -1;          // -1 for the root link
   std::vector<int> child_joints;  // indices into RobotModel::joints()
   std::optional<Inertial> inertial;
   std::vector<CollisionShape> collisions;
+  std::vector<VisualShape> visuals;       // <visual> primitives
+  std::vector<std::string> mesh_visuals;  // <visual> meshes (not read): their file names
 };
 
 class RobotModel {

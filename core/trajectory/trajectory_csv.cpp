@@ -478,8 +478,16 @@ void WriteTrajectoryCsv(const fs::path& csv_path, const JointTrajectory& traject
   WriteFile(csv_path, FormatTrajectoryCsv(trajectory, scene_name, sample_period_s), "trajectory file");
 }
 
-std::string FormatTrajectoryJson(const JointTrajectory& trajectory, double sample_period_s) {
+std::string FormatTrajectoryJson(const JointTrajectory& trajectory, double sample_period_s,
+                                 std::optional<double> release_time_s) {
   const std::vector<SampleTime> times = SampleTimes(trajectory, sample_period_s);
+  if (release_time_s && !std::isfinite(*release_time_s)) throw InputError("the release time must be finite");
+  // builtin_interfaces/Duration from the first knot (never negative): sec, nanosec in [0, 1e9).
+  auto duration = [&](double t_s) {
+    const long long total_ns = std::llround(std::max(0.0, t_s - trajectory.start_time_s()) * 1e9);
+    return "{\"sec\": " + std::to_string(total_ns / 1000000000LL) + ", \"nanosec\": " +
+           std::to_string(total_ns % 1000000000LL) + "}";
+  };
   std::string out = "{\n  \"joint_names\": [";
   for (std::size_t j = 0; j < trajectory.joint_names().size(); ++j) {
     if (j > 0) out += ", ";
@@ -488,20 +496,36 @@ std::string FormatTrajectoryJson(const JointTrajectory& trajectory, double sampl
   out += "],\n  \"points\": [\n";
   for (std::size_t i = 0; i < times.size(); ++i) {
     const JointSample s = trajectory.Sample(times[i].t_s);
-    // builtin_interfaces/Duration from the first knot (never negative): sec, nanosec in [0, 1e9).
-    const long long total_ns = std::llround((times[i].t_s - trajectory.start_time_s()) * 1e9);
-    const long long sec = total_ns / 1000000000LL;
-    const long long nanosec = total_ns % 1000000000LL;
     out += "    {\"positions\": " + JsonArray(s.q) + ", \"velocities\": " + JsonArray(s.qd) +
-           ", \"accelerations\": " + JsonArray(s.qdd) + ", \"time_from_start\": {\"sec\": " + std::to_string(sec) +
-           ", \"nanosec\": " + std::to_string(nanosec) + "}}" + (i + 1 < times.size() ? ",\n" : "\n");
+           ", \"accelerations\": " + JsonArray(s.qdd) + ", \"time_from_start\": " + duration(times[i].t_s) + "}" +
+           (i + 1 < times.size() ? ",\n" : "\n");
   }
-  out += "  ]\n}\n";
+  out += "  ]";
+  // Beside the JointTrajectory: the gripper commands and phase labels at their knots' times.
+  std::vector<std::string> gripper, phases;
+  for (const TrajectoryKnot& knot : trajectory.knots()) {
+    if (!std::isnan(knot.gripper_width_m)) {
+      gripper.push_back("{\"width_m\": " + FixedText(knot.gripper_width_m, kDecimals) +
+                        ", \"time_from_start\": " + duration(knot.t_s) + "}");
+    }
+    if (!knot.phase.empty()) {
+      phases.push_back("{\"phase\": " + JsonString(knot.phase) + ", \"time_from_start\": " + duration(knot.t_s) + "}");
+    }
+  }
+  for (const auto& [key, items] : {std::pair{"gripper", &gripper}, std::pair{"phases", &phases}}) {
+    if (items->empty()) continue;
+    out += ",\n  \"" + std::string(key) + "\": [\n";
+    for (std::size_t i = 0; i < items->size(); ++i) out += "    " + (*items)[i] + (i + 1 < items->size() ? ",\n" : "\n");
+    out += "  ]";
+  }
+  if (release_time_s) out += ",\n  \"release_time\": " + duration(*release_time_s);
+  out += "\n}\n";
   return out;
 }
 
-void WriteTrajectoryJson(const fs::path& json_path, const JointTrajectory& trajectory, double sample_period_s) {
-  WriteFile(json_path, FormatTrajectoryJson(trajectory, sample_period_s), "trajectory JSON file");
+void WriteTrajectoryJson(const fs::path& json_path, const JointTrajectory& trajectory, double sample_period_s,
+                         std::optional<double> release_time_s) {
+  WriteFile(json_path, FormatTrajectoryJson(trajectory, sample_period_s, release_time_s), "trajectory JSON file");
 }
 
 }  // namespace ringtoss

@@ -1,9 +1,11 @@
 #pragma once
 // Joint trajectories as files: CSV (read and write, docs/trajectory-csv.md) and JSON shaped like a
-// ROS trajectory_msgs/JointTrajectory (write only). Numbers are written with 9 decimals by
-// std::to_chars (locale-independent; the same trajectory gives the same bytes).
+// ROS trajectory_msgs/JointTrajectory (written here, read by trajectory_json.h). Numbers are
+// written with 9 decimals by std::to_chars (locale-independent; the same trajectory gives the same
+// bytes).
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -35,10 +37,14 @@ std::string FormatTrajectoryCsv(const JointTrajectory& trajectory, const std::st
 // {"joint_names": [...], "points": [{"positions": [...], "velocities": [...], "accelerations":
 // [...], "time_from_start": {"sec": S, "nanosec": N}}, ...]} at the same sample times as the CSV;
 // time_from_start is t_s − start_time_s() (following starts at the first knot, as the physics
-// world's FollowTrajectory does), rounded to the nanosecond. Phase labels and gripper commands have
-// no place in that message and are left out.
+// world's FollowTrajectory does), rounded to the nanosecond. Beside that ROS message, what it has
+// no place for: "gripper" [{"width_m", "time_from_start"}] and "phases" [{"phase",
+// "time_from_start"}] at their knots (each only when the trajectory has any), and "release_time"
+// (a Duration from the start) when release_time_s is given. ReadTrajectoryJson
+// (trajectory_json.h) reads it back.
 void WriteTrajectoryJson(const std::filesystem::path& json_path, const JointTrajectory& trajectory,
-                         double sample_period_s);
-std::string FormatTrajectoryJson(const JointTrajectory& trajectory, double sample_period_s);
+                         double sample_period_s, std::optional<double> release_time_s = std::nullopt);
+std::string FormatTrajectoryJson(const JointTrajectory& trajectory, double sample_period_s,
+                                 std::optional<double> release_time_s = std::nullopt);
 
 }  // namespace ringtoss

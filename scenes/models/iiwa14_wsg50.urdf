@@ -6,6 +6,7 @@
 
   Units: metres, radians, kilograms, kg·m², newtons (N·m for revolute efforts), rad/s and m/s.
   Every collision shape is a primitive (box, cylinder); cylinder axes run along the shape's z.
+  Visual elements (primitives, coloured) are for drawing only; physics uses the collisions.
   Positions q (9): iiwa_joint_1 .. iiwa_joint_7, wsg_finger_left_joint, wsg_finger_right_joint.
 
   Check: with q = 0 the arm points straight up and iiwa_link_7's origin is at
@@ -13,6 +14,15 @@
   iiwa_link_ee is at 1.306 m, wsg_body at 1.375 m, wsg_grasp_frame at 1.475 m.
 -->
 <robot name="iiwa14_wsg50">
+
+  <!-- Colours for the visual elements (the replay's drawing): KUKA grey and orange, the WSG 50's
+       dark body and metal fingers. Visuals are primitives close to the collision shapes, with a
+       sphere over each pitch joint (2, 4, 6) for the iiwa's rounded housings. -->
+  <material name="kuka_grey"><color rgba="0.86 0.86 0.84 1"/></material>
+  <material name="kuka_orange"><color rgba="1.0 0.42 0.04 1"/></material>
+  <material name="kuka_dark"><color rgba="0.3 0.3 0.32 1"/></material>
+  <material name="wsg_body"><color rgba="0.22 0.23 0.25 1"/></material>
+  <material name="wsg_finger"><color rgba="0.72 0.74 0.78 1"/></material>
 
   <!-- ===================== Arm: KUKA LBR iiwa 14 R820 ===================== -->
   <!-- Joints are revolute about their local z; limits are symmetric.
@@ -31,6 +41,16 @@
       <origin xyz="-0.015 0 0.07" rpy="0 0 0"/>
       <geometry><cylinder radius="0.139" length="0.17"/></geometry>
     </collision>
+    <visual>
+      <origin xyz="0 0 0.07875" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.12" length="0.1575"/></geometry>
+      <material name="kuka_dark"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.13 0 0.06" rpy="0 0 0"/>
+      <geometry><box size="0.08 0.12 0.1"/></geometry>
+      <material name="kuka_dark"/>
+    </visual>
   </link>
 
   <joint name="iiwa_joint_1" type="revolute">
@@ -51,6 +71,16 @@
       <origin xyz="0 -0.014 0.14" rpy="0 0 0"/>
       <geometry><cylinder radius="0.101" length="0.29"/></geometry>
     </collision>
+    <visual>
+      <origin xyz="0 0 0.10125" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.09" length="0.2025"/></geometry>
+      <material name="kuka_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.2025" rpy="0 0 0"/>
+      <geometry><sphere radius="0.1"/></geometry>
+      <material name="kuka_grey"/>
+    </visual>
   </link>
 
   <joint name="iiwa_joint_2" type="revolute">
@@ -74,6 +104,16 @@
       <origin xyz="0 0.056 0.035" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.101" length="0.29"/></geometry>
     </collision>
+    <visual>
+      <origin xyz="0 0.10225 0" rpy="1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.085" length="0.2045"/></geometry>
+      <material name="kuka_orange"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.095"/></geometry>
+      <material name="kuka_orange"/>
+    </visual>
   </link>
 
   <joint name="iiwa_joint_3" type="revolute">
@@ -94,6 +134,16 @@
       <origin xyz="0 0.025 0.137" rpy="0 0 0"/>
       <geometry><cylinder radius="0.092" length="0.29"/></geometry>
     </collision>
+    <visual>
+      <origin xyz="0 0 0.10775" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.085" length="0.2155"/></geometry>
+      <material name="kuka_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.2155" rpy="0 0 0"/>
+      <geometry><sphere radius="0.09"/></geometry>
+      <material name="kuka_grey"/>
+    </visual>
   </link>
 
   <joint name="iiwa_joint_4" type="revolute">
@@ -114,6 +164,16 @@
       <origin xyz="0 0.056 0.025" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.092" length="0.25"/></geometry>
     </collision>
+    <visual>
+      <origin xyz="0 0.09225 0" rpy="1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.08" length="0.1845"/></geometry>
+      <material name="kuka_orange"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.085"/></geometry>
+      <material name="kuka_orange"/>
+    </visual>
   </link>
 
   <joint name="iiwa_joint_5" type="revolute">
@@ -134,6 +194,16 @@
       <origin xyz="0 0.03 0.13" rpy="-0.3 0 0"/>
       <geometry><cylinder radius="0.07" length="0.29"/></geometry>
     </collision>
+    <visual>
+      <origin xyz="0 0 0.10775" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.075" length="0.2155"/></geometry>
+      <material name="kuka_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.2155" rpy="0 0 0"/>
+      <geometry><sphere radius="0.075"/></geometry>
+      <material name="kuka_grey"/>
+    </visual>
   </link>
 
   <joint name="iiwa_joint_6" type="revolute">
@@ -156,6 +226,16 @@
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><cylinder radius="0.06" length="0.12"/></geometry>
     </collision>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.065" length="0.12"/></geometry>
+      <material name="kuka_orange"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0.0405 0" rpy="1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.081"/></geometry>
+      <material name="kuka_orange"/>
+    </visual>
   </link>
 
   <joint name="iiwa_joint_7" type="revolute">
@@ -178,6 +258,11 @@
       <origin xyz="0 0 0.0125" rpy="0 0 0"/>
       <geometry><cylinder radius="0.04" length="0.025"/></geometry>
     </collision>
+    <visual>
+      <origin xyz="0 0 0.0125" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.025"/></geometry>
+      <material name="kuka_dark"/>
+    </visual>
   </link>
 
   <!-- Tool frame on the flange face, 0.045 m along link 7's z (same axes as link 7). -->
@@ -210,6 +295,11 @@
       <origin xyz="0 -0.049133 0" rpy="0 0 0"/>
       <geometry><box size="0.146 0.0725 0.05"/></geometry>
     </collision>
+    <visual>
+      <origin xyz="0 -0.049133 0" rpy="0 0 0"/>
+      <geometry><box size="0.146 0.0725 0.05"/></geometry>
+      <material name="wsg_body"/>
+    </visual>
   </link>
 
   <!-- Fingers: each q is that finger's distance from the centre line (x = 0 of wsg_body):
@@ -243,6 +333,16 @@
       <origin xyz="-0.0115 0.028 0" rpy="0 0 0"/>
       <geometry><box size="0.012 0.082 0.02"/></geometry>
     </collision>
+    <visual>
+      <origin xyz="-0.0115 0.028 0" rpy="0 0 0"/>
+      <geometry><box size="0.012 0.082 0.02"/></geometry>
+      <material name="wsg_finger"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.0115 -0.0064 0" rpy="0 0 0"/>
+      <geometry><box size="0.016 0.013 0.03"/></geometry>
+      <material name="wsg_body"/>
+    </visual>
   </link>
 
   <joint name="wsg_finger_right_joint" type="prismatic">
@@ -264,6 +364,16 @@
       <origin xyz="0.0115 0.028 0" rpy="0 0 0"/>
       <geometry><box size="0.012 0.082 0.02"/></geometry>
     </collision>
+    <visual>
+      <origin xyz="0.0115 0.028 0" rpy="0 0 0"/>
+      <geometry><box size="0.012 0.082 0.02"/></geometry>
+      <material name="wsg_finger"/>
+    </visual>
+    <visual>
+      <origin xyz="0.0115 -0.0064 0" rpy="0 0 0"/>
+      <geometry><box size="0.016 0.013 0.03"/></geometry>
+      <material name="wsg_body"/>
+    </visual>
   </link>
 
   <!-- Grasp frame: the published grasp point (0, 0.1, 0) in wsg_body, on the centre line and
