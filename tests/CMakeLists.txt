@@ -16,6 +16,12 @@ add_subdirectory(kdl)
 # Golden tests: tests/golden/NAME.rts with NAME.stdout, NAME.stderr, NAME.status beside it.
 add_subdirectory(golden)
 
+# The replay page in headless Chromium (needs chromium, node, libjs-three).
+option(RINGTOSS_BROWSER_TESTS "Test the replay page in headless Chromium" ON)
+if(RINGTOSS_BROWSER_TESTS)
+  add_subdirectory(browser)
+endif()
+
 if(RINGTOSS_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

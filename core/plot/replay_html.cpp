@@ -334,9 +334,10 @@ ReplayPage BuildReplayPage(const ReplayInput& in) {
     if (f.contacts) {
       for (const RecordedContact& c : *f.contacts) {
         const char* csep = contact_count ? "," : "";
-        cp_json += Cat({csep, Num(c.p_W.x(), 4), ",", Num(c.p_W.y(), 4), ",", Num(c.p_W.z(), 4)});
+        // 1 mm and 1 mN: the markers' own size (contacts are most of the page's data).
+        cp_json += Cat({csep, Num(c.p_W.x(), 3), ",", Num(c.p_W.y(), 3), ",", Num(c.p_W.z(), 3)});
         const Eigen::Vector3d F = c.force_W();
-        cf_json += Cat({csep, Num(F.x(), 4), ",", Num(F.y(), 4), ",", Num(F.z(), 4)});
+        cf_json += Cat({csep, Num(F.x(), 3), ",", Num(F.y(), 3), ",", Num(F.z(), 3)});
         ++contact_count;
       }
     }
@@ -389,8 +390,11 @@ ReplayPage BuildReplayPage(const ReplayInput& in) {
   Eigen::Vector3d side(-along.y(), along.x(), 0.0);
   const Eigen::Vector3d middle = 0.5 * (p_release + p_goal);
   if ((middle - X_WBase.translation()).dot(side) < 0.0) side = -side;
-  const Eigen::Vector3d target(middle.x(), middle.y(), 0.5 * (p_release.z() + p_goal.z()));
-  const Eigen::Vector3d eye = target + 2.2 * side - 0.6 * along + Eigen::Vector3d(0.0, 0.0, 0.9);
+  // A quarter of the way to the robot, so that the figures' corner does not hide the arm.
+  const Eigen::Vector3d towards_base = 0.25 * (X_WBase.translation() - middle);
+  const Eigen::Vector3d target(middle.x() + towards_base.x(), middle.y() + towards_base.y(),
+                               0.5 * (p_release.z() + p_goal.z()) + 0.1);
+  const Eigen::Vector3d eye = target + 1.6 * side - 0.45 * along + Eigen::Vector3d(0.0, 0.0, 0.7);
   d += Cat({",\"camera\":{\"target\":", Vec(target), ",\"position\":", Vec(eye), "}"});
   d += "}";
 

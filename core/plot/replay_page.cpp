@@ -33,7 +33,7 @@ html, body { margin: 0; height: 100%; overflow: hidden; background: #dfe6ee; fon
 #bar button, #bar select { background: #2f3945; color: #eee; border: 1px solid #4a5663; border-radius: 4px;
                            height: 28px; }
 #play { width: 40px; }
-#time { font-variant-numeric: tabular-nums; width: 150px; }
+#time { font-variant-numeric: tabular-nums; width: 210px; white-space: nowrap; }
 #track { flex: 1; height: 42px; position: relative; cursor: pointer; }
 #track canvas { width: 100%; height: 100%; display: block; }
 #error { position: absolute; top: 40%; left: 10%; right: 10%; background: #fff0f0; color: #900; padding: 12px;
@@ -82,9 +82,16 @@ const char* const kCode = R"RTPAGE(;
 
   // --- Renderer, scene, camera (z up, as the world) ---
   const view = $('view');
+  // Software WebGL (SwiftShader: headless or no GPU) cannot afford multisampling at 30 fps.
+  function softwareWebGl() {
+    const gl = document.createElement('canvas').getContext('webgl');
+    const info = gl && gl.getExtension('WEBGL_debug_renderer_info');
+    return !!info && /swiftshader|llvmpipe|software/i.test(gl.getParameter(info.UNMASKED_RENDERER_WEBGL));
+  }
+  const software = softwareWebGl();
   let renderer;
   try {
-    renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    renderer = new THREE.WebGLRenderer({ antialias: !software });
   } catch (e) {
     fail('WebGL is not available: ' + e.message);
     return;
@@ -119,14 +126,14 @@ const char* const kCode = R"RTPAGE(;
     if (s.type === 'box') {
       group.add(new THREE.Mesh(new THREE.BoxGeometry(s.size[0], s.size[1], s.size[2]), mat));
     } else if (s.type === 'sphere') {
-      group.add(new THREE.Mesh(new THREE.SphereGeometry(s.radius, 28, 18), mat));
+      group.add(new THREE.Mesh(new THREE.SphereGeometry(s.radius, 20, 14), mat));
     } else if (s.type === 'cylinder' || s.type === 'capsule') {
-      const g = new THREE.CylinderGeometry(s.radius, s.radius, s.length, 36);
+      const g = new THREE.CylinderGeometry(s.radius, s.radius, s.length, 28);
       g.rotateX(Math.PI / 2);
       group.add(new THREE.Mesh(g, mat));
       if (s.type === 'capsule') {
         for (const z of [-s.length / 2, s.length / 2]) {
-          const cap = new THREE.Mesh(new THREE.SphereGeometry(s.radius, 28, 18), mat);
+          const cap = new THREE.Mesh(new THREE.SphereGeometry(s.radius, 20, 14), mat);
           cap.position.set(0, 0, z);
           group.add(cap);
         }
@@ -146,10 +153,12 @@ const char* const kCode = R"RTPAGE(;
   // --- The static scene ---
   const S = D.scene;
   if (S.ground.enabled) {
-    const ground = new THREE.Mesh(new THREE.PlaneGeometry(8, 8), material([0.84, 0.86, 0.88, 1]));
+    // Unlit: the ground fills most of the view, and lighting it costs software WebGL a third
+    // of its frame rate.
+    const ground = new THREE.Mesh(new THREE.PlaneGeometry(8, 8), new THREE.MeshBasicMaterial({ color: 0xcdd3da }));
     ground.position.set(0, 0, S.ground.z - 0.0005);
     scene.add(ground);
-    const grid = new THREE.GridHelper(8, 40, 0x9aa3ad, 0xb9c0c8);
+    const grid = new THREE.GridHelper(8, 40, 0x8d97a2, 0xb3bbc4);
     grid.rotation.x = Math.PI / 2;
     grid.position.set(0, 0, S.ground.z);
     scene.add(grid);
@@ -157,7 +166,7 @@ const char* const kCode = R"RTPAGE(;
   placed(new THREE.Mesh(new THREE.BoxGeometry(S.platform.size[0], S.platform.size[1], S.platform.size[2]),
                         material([0.66, 0.56, 0.43, 1])), S.platform.pose);
   function torus(color) {
-    return new THREE.Mesh(new THREE.TorusGeometry(S.ring.R, S.ring.r, 28, 72), material(color));
+    return new THREE.Mesh(new THREE.TorusGeometry(S.ring.R, S.ring.r, 20, 56), material(color));
   }
   function peg(color) {
     const g = new THREE.CylinderGeometry(S.peg.radius, S.peg.radius, S.peg.length, 32);
@@ -412,7 +421,8 @@ const char* const kCode = R"RTPAGE(;
       ++fps.frames;
       if (stamp - fps.since >= 1000) {
         fps.value = (1000 * (fps.frames - 1)) / (stamp - fps.since);
-        $('fps').textContent = 'rendering: ' + fps.value.toFixed(1) + ' frames per second';
+        $('fps').textContent = 'rendering: ' + fps.value.toFixed(1) + ' frames per second' +
+                               (software ? ' (software WebGL: no antialiasing)' : '');
         fps.frames = 1; fps.since = stamp;
       }
       if (current >= TL.end) { current = TL.end; pause(); }
