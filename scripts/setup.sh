@@ -14,6 +14,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libnlopt-cxx-dev libbullet-dev
   liborocos-kdl-dev libkdl-parser-dev libmujoco-dev
   librsvg2-dev librsvg2-bin   # the plot tests rasterise SVG with librsvg; rsvg-convert for looking at plots
+  libjs-three                 # three.js, inlined into the page by `export replay`
+  chromium nodejs             # the browser tests open that page in headless Chromium (tests/browser)
 )
 
 missing=()

@@ -239,6 +239,52 @@ TEST(RobotModelTest, TreeNotes) {
   EXPECT_EQ(model.notes(), expected);
 }
 
+TEST(RobotModelTest, MeshVisualIsKeptByNameOnly) {
+  const RobotModel model = RobotModel::FromUrdfString(kTreeUrdf, "tree.urdf");
+  const Link& base = model.links()[0];
+  EXPECT_TRUE(base.visuals.empty());
+  EXPECT_EQ(base.mesh_visuals, std::vector<std::string>{"package://tree/meshes/base.dae"});
+}
+
+TEST(RobotModelTest, VisualPrimitivesWithColours) {
+  const char* urdf = R"(<robot name="v">
+  <material name="red"><color rgba="1 0 0 0.5"/></material>
+  <link name="a">
+    <visual><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><box size="0.1 0.2 0.3"/></geometry><material name="red"/></visual>
+    <visual><geometry><cylinder radius="0.05" length="0.4"/></geometry></visual>
+    <visual><geometry><sphere radius="0.07"/></geometry><material name="none_given"/></visual>
+  </link>
+</robot>)";
+  const RobotModel model = RobotModel::FromUrdfString(urdf, "v.urdf");
+  const std::vector<VisualShape>& v = model.links()[0].visuals;
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_EQ(v[0].shape.type, ShapeType::kBox);
+  EXPECT_EQ(v[0].shape.box_size_m, Eigen::Vector3d(0.1, 0.2, 0.3));
+  EXPECT_TRUE(v[0].shape.X_LS.translation().isApprox(Eigen::Vector3d(0, 0, 0.1)));
+  EXPECT_TRUE(v[0].has_color);
+  EXPECT_EQ(v[0].rgba, Eigen::Vector4d(1, 0, 0, 0.5));
+  EXPECT_EQ(v[1].shape.type, ShapeType::kCylinder);
+  EXPECT_FALSE(v[1].has_color);
+  EXPECT_EQ(v[2].shape.type, ShapeType::kSphere);
+  EXPECT_FALSE(v[2].has_color);  // a material without a colour keeps the default
+  EXPECT_TRUE(model.links()[0].collisions.empty());
+  EXPECT_TRUE(model.notes().empty());
+  // A bad visual is an error like a bad collision.
+  EXPECT_THROW(RobotModel::FromUrdfString(
+                   R"(<robot name="v"><link name="a"><visual><geometry><sphere radius="-1"/></geometry></visual></link></robot>)",
+                   "v.urdf"),
+               ModelError);
+}
+
+TEST(RobotModelTest, DefaultRobotHasVisualsOnEveryDrawnLink) {
+  const RobotModel model = RobotModel::FromUrdfFile(RINGTOSS_SOURCE_DIR "/scenes/models/iiwa14_wsg50.urdf");
+  for (const Link& link : model.links()) {
+    if (link.collisions.empty()) continue;
+    EXPECT_FALSE(link.visuals.empty()) << link.name;
+    for (const VisualShape& v : link.visuals) EXPECT_TRUE(v.has_color) << link.name;
+  }
+}
+
 TEST(RobotModelTest, Lookups) {
   const RobotModel model = RobotModel::FromUrdfString(kTreeUrdf, "tree.urdf");
   EXPECT_EQ(model.FindLink("tool"), 3);

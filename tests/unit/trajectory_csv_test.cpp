@@ -213,9 +213,19 @@ TEST_F(TrajectoryCsvTest, WritesRosShapedJson) {
       "\"time_from_start\": {\"sec\": 0, \"nanosec\": 500000000}},\n"
       "    {\"positions\": [0.500000000], \"velocities\": [0.000000000], \"accelerations\": [-3.000000000], "
       "\"time_from_start\": {\"sec\": 1, \"nanosec\": 0}}\n"
+      "  ],\n"
+      "  \"gripper\": [\n"
+      "    {\"width_m\": 0.100000000, \"time_from_start\": {\"sec\": 0, \"nanosec\": 0}}\n"
+      "  ],\n"
+      "  \"phases\": [\n"
+      "    {\"phase\": \"out\", \"time_from_start\": {\"sec\": 0, \"nanosec\": 0}}\n"
       "  ]\n"
       "}\n";
   EXPECT_EQ(FormatTrajectoryJson(Tiny(), 0.5), expected);
+  // The release instant, when given, after them.
+  const std::string with_release = FormatTrajectoryJson(Tiny(), 0.5, 0.75);
+  EXPECT_EQ(with_release.substr(with_release.size() - 58),
+            "  ],\n  \"release_time\": {\"sec\": 0, \"nanosec\": 750000000}\n}\n");
   const fs::path path = dir_ / "tiny.json";
   WriteTrajectoryJson(path, Tiny(), 0.5);
   EXPECT_EQ(ReadFile(path), expected);
