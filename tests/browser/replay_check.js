@@ -9,6 +9,7 @@
 //   - the frame rate while playing (measured in the page) is at least --min-fps;
 //   - the file is at most --max-mb.
 // usage: node replay_check.js --chromium PATH --page FILE.html --screenshot OUT.png [--min-fps 30] [--max-mb 5]
+//        [--shot-at T_S:FILE.png]   (also a screenshot at plan time T_S, e.g. for the docs)
 'use strict';
 const { spawn } = require('child_process');
 const fs = require('fs');
@@ -218,6 +219,14 @@ async function main() {
   const startImage = decodePng(Buffer.from((await call('Page.captureScreenshot', { format: 'png' })).data, 'base64'));
   const stillGreen = inView.filter((p) => greenNear(startImage, p)).length;
   check(stillGreen <= Math.floor(0.2 * at.points.length), 'at t = 0 those pixels are not green (' + stillGreen + ' are)');
+
+  const extra = option('--shot-at', '');
+  if (extra) {
+    const colon = extra.indexOf(':');
+    await evaluate('window.ringtoss.seek(' + Number(extra.slice(0, colon)) + ')');
+    await evaluate(nextFrames);
+    fs.writeFileSync(extra.slice(colon + 1), Buffer.from((await call('Page.captureScreenshot', { format: 'png' })).data, 'base64'));
+  }
 
   // Software WebGL shares the machine's cores: a second window if the first was slowed.
   let fps = await evaluate('window.ringtoss.measureFps(3000)');
