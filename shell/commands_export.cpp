@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "core/execution/run_log.h"
+#include "core/physics/world_setup.h"
 #include "core/plot/replay_html.h"
 #include "core/trajectory/trajectory_csv.h"
 #include "shell/commands.h"
@@ -108,7 +109,10 @@ void ExportReplayCommand(CommandContext& c) {
     input.report = &*session.execution;
     input.recording = &*session.run_recording;
   } else {
-    input.gripper_closed_gap_m = session.RequireWorld().gripper_min_width_m();
+    // The pads' gap at q = 0, from the session's world or (leaving the session as it is) a new one.
+    input.gripper_closed_gap_m =
+        session.world ? session.world->gripper_min_width_m()
+                      : BuildWorld(state.scene(), state.robot(), state.q(), session.CurrentWorldSetup())->gripper_min_width_m();
     input.gripper_close_speed_mps = session.physics_settings.gripper_speed_mps;
     input.gripper_open_speed_mps = session.physics_settings.gripper_open_speed_mps;
   }

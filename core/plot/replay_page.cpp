@@ -96,7 +96,10 @@ const char* const kCode = R"RTPAGE(;
     fail('WebGL is not available: ' + e.message);
     return;
   }
-  renderer.setPixelRatio(window.devicePixelRatio || 1);
+  // Software WebGL also plays at 3/4 resolution (full resolution whenever paused).
+  function pixelRatio() { return software && playing ? 0.75 : window.devicePixelRatio || 1; }
+  let playing = false;
+  renderer.setPixelRatio(pixelRatio());
   view.appendChild(renderer.domElement);
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0xdfe6ee);
@@ -396,14 +399,20 @@ const char* const kCode = R"RTPAGE(;
   canvas.addEventListener('dblclick', () => { resetView(); show(current); });
 
   // --- Play, pause, speed; frame-rate measurement ---
-  let playing = false, lastStamp = null;
+  let lastStamp = null;
   const fps = { frames: 0, since: null, value: null };
   function play() {
     if (current >= TL.end) current = 0;
     playing = true; lastStamp = null; fps.frames = 0; fps.since = null;
     $('play').innerHTML = '&#10074;&#10074;';
+    resize();
   }
-  function pause() { playing = false; $('play').innerHTML = '&#9654;'; }
+  function pause() {
+    const was = playing;
+    playing = false;
+    $('play').innerHTML = '&#9654;';
+    if (was) resize();
+  }
   $('play').addEventListener('click', () => (playing ? pause() : play()));
   $('showContacts').addEventListener('change', () => show(current));
   $('showFlights').addEventListener('change', () => show(current));
@@ -422,7 +431,7 @@ const char* const kCode = R"RTPAGE(;
       if (stamp - fps.since >= 1000) {
         fps.value = (1000 * (fps.frames - 1)) / (stamp - fps.since);
         $('fps').textContent = 'rendering: ' + fps.value.toFixed(1) + ' frames per second' +
-                               (software ? ' (software WebGL: no antialiasing)' : '');
+                               (software ? ' (software WebGL: no antialiasing, 3/4 resolution while playing)' : '');
         fps.frames = 1; fps.since = stamp;
       }
       if (current >= TL.end) { current = TL.end; pause(); }
@@ -433,6 +442,7 @@ const char* const kCode = R"RTPAGE(;
 
   function resize() {
     const w = view.clientWidth, h = view.clientHeight;
+    renderer.setPixelRatio(pixelRatio());
     renderer.setSize(w, h);
     camera.aspect = w / Math.max(h, 1);
     camera.updateProjectionMatrix();
