@@ -256,6 +256,10 @@ std::vector<std::pair<std::string, std::string>> Figures(const ReplayInput& in) 
     f.push_back({"flight time", FixedText(t.flight_time_s, 3) + " s"});
     f.push_back({"planned landing error", Mm(p.predicted.landing_error_m)});
     f.push_back({"follow-through clearance", Mm(p.follow_through_clearance_m)});
+    const ClearanceEvent& c = p.clearance.min;
+    f.push_back({"least clearance", c.found() ? Mm(c.distance_m) + ", " + c.name_a + " to " + c.name_b + " at " +
+                                                    FixedText(c.t_s, 3) + " s"
+                                              : std::string("none checked")});
     return f;
   }
   const ExecutionReport& r = *in.report;
@@ -269,6 +273,11 @@ std::vector<std::pair<std::string, std::string>> Figures(const ReplayInput& in) 
   f.push_back({"max slip in the grasp", Mm(r.max_slip_m) + ", " + FixedText(r.max_slip_rotation_rad * 180.0 / std::numbers::pi, 2) + " deg"});
   f.push_back({"robot touched after release",
                r.robot_touched_after_release ? r.robot_touch_link + " at " + FixedText(r.robot_touch_time_s, 3) + " s" : "no"});
+  const RobotContactSummary& rc = r.robot_contacts;
+  f.push_back({"robot touched the scene", rc.scene_contact ? rc.first_scene_link + " on " + rc.first_scene_body + " at " +
+                                                                 FixedText(rc.first_scene_time_s, 3) + " s"
+                                                           : std::string("no")});
+  f.push_back({"success", r.success() ? "yes" : "no"});
   const std::string miss = MissReason(p, r);
   f.push_back({"miss reason", miss.empty() ? "none" : miss});
   return f;

@@ -85,7 +85,7 @@ TEST_F(ReplayHtmlTest, ExecutedRunKeepsTheReleaseStepAndItsState) {
   EXPECT_NEAR(pose[7 * k + 2].AsNumber(), step.thrown.X_WB.translation().z(), 1e-5);
   // The simulated flight is drawn from the release to the rest.
   EXPECT_GT(d.At("lines").At("simulated").AsArray().size(), 3u * 50);
-  EXPECT_EQ(d.At("figures").AsArray().size(), 10u);
+  EXPECT_EQ(d.At("figures").AsArray().size(), 12u);
 }
 
 TEST_F(ReplayHtmlTest, PlanAloneIsCarriedThenFliesToTheGoal) {
