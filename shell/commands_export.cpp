@@ -98,8 +98,8 @@ void ExportReplayCommand(CommandContext& c) {
   if (!EndsWith(file, ".html")) throw InputError("FILE must end in .html, got '" + file + "'");
   const double every_s = EveryFromArgs(c.args, 0.005, 0.001);
   if (every_s > 0.1) throw InputError("--every must be <= 0.1 s for a replay, got " + Fixed(every_s));
-  const std::string three_path = c.args.has("--three") ? session.ResolvePath(c.args.word("--three")).string()
-                                                       : std::string(RINGTOSS_THREE_JS);
+  const std::string three_path =
+      c.args.has("--three") ? session.ResolvePath(c.args.word("--three")).string() : std::string(RINGTOSS_THREE_JS);
   const SceneState& state = session.RequireScene();
   const bool executed = session.execution && session.run_recording;
   plot::ReplayInput input{.scene = state.scene(), .robot = state.robot(), .plan = plan, .q_start = state.q()};
@@ -111,22 +111,23 @@ void ExportReplayCommand(CommandContext& c) {
   } else {
     // The pads' gap at q = 0, from the session's world or (leaving the session as it is) a new one.
     input.gripper_closed_gap_m =
-        session.world ? session.world->gripper_min_width_m()
-                      : BuildWorld(state.scene(), state.robot(), state.q(), session.CurrentWorldSetup())->gripper_min_width_m();
+        session.world
+            ? session.world->gripper_min_width_m()
+            : BuildWorld(state.scene(), state.robot(), state.q(), session.CurrentWorldSetup())->gripper_min_width_m();
     input.gripper_close_speed_mps = session.physics_settings.gripper_speed_mps;
     input.gripper_open_speed_mps = session.physics_settings.gripper_open_speed_mps;
   }
-  const std::string what = executed ? std::string("the executed run (") +
-                                          (session.execution->ideal_grasp ? "ideal" : "real") + " grasp)"
-                                    : std::string("the plan (not executed)");
+  const std::string what =
+      executed ? std::string("the executed run (") + (session.execution->ideal_grasp ? "ideal" : "real") + " grasp)"
+               : std::string("the plan (not executed)");
   input.title = "ringtoss: " + SceneFileName(session) + ", " + what;
   const plot::ReplayPage page = plot::BuildReplayPage(input);
   plot::WriteReplayPage(session.ResolvePath(file), page);
   std::ostream& out = session.out;
   for (const std::string& note : page.notes) out << "note: " << note << "\n";
   out << "exported the replay of " << what << ": " << page.frames << " frames over " << Fixed(page.duration_s, 3)
-      << " s, release at " << Fixed(page.release_time_s, 3) << " s, " << Fixed(page.html.size() / 1e6, 2)
-      << " MB to " << file << "\n";
+      << " s, release at " << Fixed(page.release_time_s, 3) << " s, " << Fixed(page.html.size() / 1e6, 2) << " MB to "
+      << file << "\n";
 }
 
 }  // namespace
@@ -153,20 +154,20 @@ void RegisterExportCommands(CommandTable& table) {
                      "object's pose and velocity, and the robot-scene, robot-object and object-scene contacts\n"
                      "(count, summed normal force, robot links).",
              .handler = ExportLogCommand});
-  table.Add({.name = "export replay",
-             .args = {{.name = "FILE", .kind = ArgKind::kPath}},
-             .options = {every, {.name = "--three", .kind = ArgKind::kPath, .value_name = "FILE"}},
-             .summary = "write a 3D replay of the toss: one HTML file that opens offline",
-             .help = std::string(
-                         "The last execution (after 'execute' or 'toss'), else the plan alone with its predicted\n"
-                         "flight. One self-contained page (three.js inlined; no server, no network): the robot\n"
-                         "from its URDF visuals (links without, or with meshes, as their collision shapes), ring,\n"
-                         "peg, platform and ground; play, pause, speed, a timeline with the plan's segments and\n"
-                         "the release, orbit and zoom; the planned and simulated flights, contacts with force\n"
-                         "arrows, the report's figures. Frames every S seconds (--every S, default 0.005 s, at\n"
-                         "most 0.1) with the release step kept exactly. three.js: --three FILE, default ") +
-                     RINGTOSS_THREE_JS + " (Debian's libjs-three).",
-             .handler = ExportReplayCommand});
+  table.Add(
+      {.name = "export replay",
+       .args = {{.name = "FILE", .kind = ArgKind::kPath}},
+       .options = {every, {.name = "--three", .kind = ArgKind::kPath, .value_name = "FILE"}},
+       .summary = "write a 3D replay of the toss: one HTML file that opens offline",
+       .help = std::string("The last execution (after 'execute' or 'toss'), else the plan alone with its predicted\n"
+                           "flight. One self-contained page (three.js inlined; no server, no network): the robot\n"
+                           "from its URDF visuals (links without, or with meshes, as their collision shapes), ring,\n"
+                           "peg, platform and ground; play, pause, speed, a timeline with the plan's segments and\n"
+                           "the release, orbit and zoom; the planned and simulated flights, contacts with force\n"
+                           "arrows, the report's figures. Frames every S seconds (--every S, default 0.005 s, at\n"
+                           "most 0.1) with the release step kept exactly. three.js: --three FILE, default ") +
+               RINGTOSS_THREE_JS + " (Debian's libjs-three).",
+       .handler = ExportReplayCommand});
 }
 
 }  // namespace ringtoss::shell

@@ -79,8 +79,9 @@ void CheckSceneName(const std::string& name) {
 
 std::string SummaryLine(const RunLogInput& in) {
   const ExecutionReport& r = in.report;
-  return std::string(r.ideal_grasp ? "ideal grasp" : "real grasp") + ", time step " + ShortestText(in.recording.time_step_s) +
-         " s, planned release " + Num(in.plan.release_time_s) + " s, measured release " + Num(r.release_time_s) + " s";
+  return std::string(r.ideal_grasp ? "ideal grasp" : "real grasp") + ", time step " +
+         ShortestText(in.recording.time_step_s) + " s, planned release " + Num(in.plan.release_time_s) +
+         " s, measured release " + Num(r.release_time_s) + " s";
 }
 
 }  // namespace
@@ -121,7 +122,8 @@ std::string FormatRunLogCsv(const RunLogInput& in, double every_s) {
   out += "# units: s; *_pos rad or m, *_vel rad/s or m/s, *_effort N*m or N; m; N; " + T +
          " pose m and rad (roll pitch yaw about fixed x y z), m/s, rad/s; contact forces N (sum of normal forces)\n";
   out += "time_s,phase";
-  for (const std::string& name : in.robot.position_names()) out += "," + name + "_pos," + name + "_vel," + name + "_effort";
+  for (const std::string& name : in.robot.position_names())
+    out += "," + name + "_pos," + name + "_vel," + name + "_effort";
   out += ",gripper_width_m,gripper_force_N";
   for (const char* c : {"x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad", "vx_mps", "vy_mps", "vz_mps",
                         "wx_radps", "wy_radps", "wz_radps"}) {
@@ -187,9 +189,10 @@ std::string FormatRunLogJson(const RunLogInput& in, double every_s) {
     const Eigen::Vector3d p = s.thrown.X_WB.translation();
     const Eigen::Vector3d rpy = RpyFromRotation(s.thrown.X_WB.linear());
     out += "    {\"t_s\": " + Num(s.t_s) + ", \"phase\": " + JsonString(PlanPhaseAt(in.plan, s.t_s)) +
-           ", \"q\": " + JsonNumbers(s.q) + ", \"qd\": " + JsonNumbers(s.qd) + ", \"effort\": " + JsonNumbers(s.effort) +
-           ", \"gripper_width_m\": " + Num(s.gripper_width_m) + ", \"gripper_force_N\": " + Num(s.gripper_force_N) +
-           ", " + JsonString(T) + ": {\"xyz_m\": " + JsonNumbers(p) + ", \"rpy_rad\": " + JsonNumbers(rpy) +
+           ", \"q\": " + JsonNumbers(s.q) + ", \"qd\": " + JsonNumbers(s.qd) +
+           ", \"effort\": " + JsonNumbers(s.effort) + ", \"gripper_width_m\": " + Num(s.gripper_width_m) +
+           ", \"gripper_force_N\": " + Num(s.gripper_force_N) + ", " + JsonString(T) +
+           ": {\"xyz_m\": " + JsonNumbers(p) + ", \"rpy_rad\": " + JsonNumbers(rpy) +
            ", \"v_mps\": " + JsonNumbers(s.thrown.v_WB) + ", \"w_radps\": " + JsonNumbers(s.thrown.w_WB) +
            "}, \"contacts\": {";
     const std::pair<std::string, Pair> groups[] = {

@@ -55,8 +55,8 @@ std::string PlanPhaseAt(const TossPlan& plan, double t_s) {
 
 std::size_t NearestStep(const RunRecording& recording, double t_s) {
   const auto& steps = recording.steps;
-  const auto it = std::lower_bound(steps.begin(), steps.end(), t_s,
-                                   [](const RunStep& s, double t) { return s.t_s < t; });
+  const auto it =
+      std::lower_bound(steps.begin(), steps.end(), t_s, [](const RunStep& s, double t) { return s.t_s < t; });
   if (it == steps.begin()) return 0;
   if (it == steps.end()) return steps.size() - 1;
   const std::size_t i = static_cast<std::size_t>(it - steps.begin());

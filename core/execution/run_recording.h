@@ -29,11 +29,11 @@ struct RecordedContact {
 };
 
 struct RunStep {
-  double t_s = 0.0;  // plan time (world time − the run's start)
+  double t_s = 0.0;               // plan time (world time − the run's start)
   Eigen::VectorXd q, qd, effort;  // every movable joint, in the robot's q order (rad or m, /s, N·m or N)
   double gripper_width_m = 0.0;   // 0 without a gripper
   double gripper_force_N = 0.0;
-  BodyState thrown;  // the ring (ring_over_peg) or the peg (peg_into_ring)
+  BodyState thrown;                       // the ring (ring_over_peg) or the peg (peg_into_ring)
   std::vector<RecordedContact> contacts;  // every contact of the step
 };
 

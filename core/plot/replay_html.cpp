@@ -70,8 +70,9 @@ std::string Pose(const Eigen::Isometry3d& X) {
 }
 
 std::string Shape(const CollisionShape& s, const Eigen::Vector4d& rgba) {
-  std::string out = Cat({"{\"type\":", Str(ShapeTypeName(s.type)), ",\"size\":", Vec(s.box_size_m), ",\"radius\":",
-                         Num(s.radius_m), ",\"length\":", Num(s.length_m), ",\"pose\":", Pose(s.X_LS), ",\"color\":["});
+  std::string out =
+      Cat({"{\"type\":", Str(ShapeTypeName(s.type)), ",\"size\":", Vec(s.box_size_m), ",\"radius\":", Num(s.radius_m),
+           ",\"length\":", Num(s.length_m), ",\"pose\":", Pose(s.X_LS), ",\"color\":["});
   for (int i = 0; i < 4; ++i) out += Cat({i ? "," : "", Num(rgba(i), 3)});
   return out + "]}";
 }
@@ -89,7 +90,8 @@ std::string RobotJson(const RobotModel& robot, const Eigen::Isometry3d& X_WBase,
     if (use_visuals) {
       for (const VisualShape& v : link.visuals) shapes += Cat({shapes.empty() ? "" : ",", Shape(v.shape, v.rgba)});
     } else {
-      for (const CollisionShape& c : link.collisions) shapes += Cat({shapes.empty() ? "" : ",", Shape(c, collision_grey)});
+      for (const CollisionShape& c : link.collisions)
+        shapes += Cat({shapes.empty() ? "" : ",", Shape(c, collision_grey)});
     }
     for (const std::string& mesh : link.mesh_visuals) {
       notes.push_back(Cat({"link ", link.name, ": visual mesh ", mesh, " is not read; drawn as its collision shapes",
@@ -102,26 +104,46 @@ std::string RobotJson(const RobotModel& robot, const Eigen::Isometry3d& X_WBase,
   if (!bare.empty()) {
     std::string names;
     for (const auto& n : bare) names += Cat({names.empty() ? "" : ", ", n});
-    notes.push_back(Cat({"no <visual> on ", std::to_string(bare.size()), " link(s), drawn as their collision shapes: ", names}));
+    notes.push_back(
+        Cat({"no <visual> on ", std::to_string(bare.size()), " link(s), drawn as their collision shapes: ", names}));
   }
   out += "],\"joints\":[";
   for (std::size_t j = 0; j < robot.joints().size(); ++j) {
     const Joint& joint = robot.joints()[j];
-    const char* type = joint.type == JointType::kPrismatic ? "prismatic" : joint.type == JointType::kFixed ? "fixed" : "revolute";
-    out += Cat({j ? "," : "", "{\"parent\":", std::to_string(joint.parent_link), ",\"child\":",
-                std::to_string(joint.child_link), ",\"origin\":", Pose(joint.X_PJ), ",\"axis\":",
-                Vec(joint.axis_J, kQuatDecimals), ",\"type\":\"", type, "\",\"qi\":", std::to_string(joint.q_index), "}"});
+    const char* type = joint.type == JointType::kPrismatic ? "prismatic"
+                       : joint.type == JointType::kFixed   ? "fixed"
+                                                           : "revolute";
+    out += Cat({j ? "," : "", "{\"parent\":", std::to_string(joint.parent_link),
+                ",\"child\":", std::to_string(joint.child_link), ",\"origin\":", Pose(joint.X_PJ),
+                ",\"axis\":", Vec(joint.axis_J, kQuatDecimals), ",\"type\":\"", type,
+                "\",\"qi\":", std::to_string(joint.q_index), "}"});
   }
   return out + "]}";
 }
 
 std::string SceneJson(const Scene& scene) {
   const RingSpec& ring = scene.ring;
-  return Cat({"{\"ring\":{\"R\":", Num(ring.major_radius_m), ",\"r\":", Num(ring.minor_radius_m), ",\"pose\":",
-              Pose(ring.X_WRing), "},\"peg\":{\"radius\":", Num(scene.peg.radius_m), ",\"length\":",
-              Num(scene.peg.length_m), ",\"pose\":", Pose(scene.peg.X_WCylinder), "},\"platform\":{\"size\":",
-              Vec(scene.platform.size_m), ",\"pose\":", Pose(scene.platform.X_WBox), "},\"ground\":{\"enabled\":",
-              scene.ground.enabled ? "true" : "false", ",\"z\":", Num(scene.ground.height_m), "}}"});
+  return Cat({"{\"ring\":{\"R\":",
+              Num(ring.major_radius_m),
+              ",\"r\":",
+              Num(ring.minor_radius_m),
+              ",\"pose\":",
+              Pose(ring.X_WRing),
+              "},\"peg\":{\"radius\":",
+              Num(scene.peg.radius_m),
+              ",\"length\":",
+              Num(scene.peg.length_m),
+              ",\"pose\":",
+              Pose(scene.peg.X_WCylinder),
+              "},\"platform\":{\"size\":",
+              Vec(scene.platform.size_m),
+              ",\"pose\":",
+              Pose(scene.platform.X_WBox),
+              "},\"ground\":{\"enabled\":",
+              scene.ground.enabled ? "true" : "false",
+              ",\"z\":",
+              Num(scene.ground.height_m),
+              "}}"});
 }
 
 // One frame of the page: time, every joint's q, the thrown object's pose, the contacts.
@@ -194,7 +216,8 @@ std::vector<Frame> PlanFrames(const ReplayInput& in, double& release_s) {
   times.erase(std::unique(times.begin(), times.end(), [](double a, double b) { return std::abs(a - b) < 1e-9; }),
               times.end());
 
-  double width_m = fingers.size() == 2 ? in.gripper_closed_gap_m + in.q_start(fingers[0]) + in.q_start(fingers[1]) : 0.0;
+  double width_m =
+      fingers.size() == 2 ? in.gripper_closed_gap_m + in.q_start(fingers[0]) + in.q_start(fingers[1]) : 0.0;
   double previous_s = 0.0;
   std::vector<Frame> frames;
   for (const double time : times) {
@@ -202,11 +225,13 @@ std::vector<Frame> PlanFrames(const ReplayInput& in, double& release_s) {
     f.t_s = time;
     f.q = in.q_start;
     const JointSample s = trajectory.Sample(time);
-    for (std::size_t j = 0; j < plan.arm_q_indices.size(); ++j) f.q(plan.arm_q_indices[j]) = s.q(static_cast<Eigen::Index>(j));
+    for (std::size_t j = 0; j < plan.arm_q_indices.size(); ++j)
+      f.q(plan.arm_q_indices[j]) = s.q(static_cast<Eigen::Index>(j));
     if (fingers.size() == 2) {
       const double command = trajectory.GripperWidthAt_m(time);
       double target = std::isnan(command) ? width_m : command;
-      if (time >= close_start_s && time < plan.release_command_time_s) target = std::max(target, plan.grasp.held_width_m);
+      if (time >= close_start_s && time < plan.release_command_time_s)
+        target = std::max(target, plan.grasp.held_width_m);
       const double speed = target > width_m ? in.gripper_open_speed_mps : in.gripper_close_speed_mps;
       const double step = speed * (time - previous_s);
       width_m = target > width_m ? std::min(target, width_m + step) : std::max(target, width_m - step);
@@ -221,7 +246,8 @@ std::vector<Frame> PlanFrames(const ReplayInput& in, double& release_s) {
       const double tau = std::min(time - release_s, flight_s);
       f.X_WThrown.linear() = RotationOf(t.w_release_W, tau) * t.X_WHeld_release.linear();
       // The simulator's discrete flight: the parabola with g·h/2 added to the release velocity.
-      f.X_WThrown.translation() = t.X_WHeld_release.translation() + (t.v_release_W + 0.5 * h * in.scene.gravity_W) * tau +
+      f.X_WThrown.translation() = t.X_WHeld_release.translation() +
+                                  (t.v_release_W + 0.5 * h * in.scene.gravity_W) * tau +
                                   0.5 * in.scene.gravity_W * tau * tau;
     }
     frames.push_back(std::move(f));
@@ -270,12 +296,14 @@ std::vector<std::pair<std::string, std::string>> Figures(const ReplayInput& in) 
                                     FixedText(t.v_release_W.norm(), 3) + ")"});
   f.push_back({"landing error", Mm(r.landing_error_m) + " (planned " + Mm(p.predicted.landing_error_m) + ")"});
   f.push_back({peg_game ? "in the ring" : "over the peg", r.on_target() ? "yes" : "no"});
-  f.push_back({"max slip in the grasp", Mm(r.max_slip_m) + ", " + FixedText(r.max_slip_rotation_rad * 180.0 / std::numbers::pi, 2) + " deg"});
-  f.push_back({"robot touched after release",
-               r.robot_touched_after_release ? r.robot_touch_link + " at " + FixedText(r.robot_touch_time_s, 3) + " s" : "no"});
+  f.push_back({"max slip in the grasp",
+               Mm(r.max_slip_m) + ", " + FixedText(r.max_slip_rotation_rad * 180.0 / std::numbers::pi, 2) + " deg"});
+  f.push_back(
+      {"robot touched after release",
+       r.robot_touched_after_release ? r.robot_touch_link + " at " + FixedText(r.robot_touch_time_s, 3) + " s" : "no"});
   const RobotContactSummary& rc = r.robot_contacts;
-  f.push_back({"robot touched the scene", rc.scene_contact ? rc.first_scene_link + " on " + rc.first_scene_body + " at " +
-                                                                 FixedText(rc.first_scene_time_s, 3) + " s"
+  f.push_back({"robot touched the scene", rc.scene_contact ? rc.first_scene_link + " on " + rc.first_scene_body +
+                                                                 " at " + FixedText(rc.first_scene_time_s, 3) + " s"
                                                            : std::string("no")});
   f.push_back({"success", r.success() ? "yes" : "no"});
   const std::string miss = MissReason(p, r);
@@ -325,8 +353,8 @@ ReplayPage BuildReplayPage(const ReplayInput& in) {
     const PlanSegment& s = plan.segments[i];
     d += Cat({i ? "," : "", "[", Str(s.phase), ",", Num(s.start_time_s, 6), ",", Num(s.end_time_s, 6), "]"});
   }
-  d += Cat({"],\"planned_release\":", Num(plan.release_time_s, 6), ",\"release\":", Num(release_s, 6), ",\"end\":",
-            Num(page.duration_s, 6), "}"});
+  d += Cat({"],\"planned_release\":", Num(plan.release_time_s, 6), ",\"release\":", Num(release_s, 6),
+            ",\"end\":", Num(page.duration_s, 6), "}"});
 
   // Frames as flat arrays: times, q (n per frame), thrown pose (7 per frame), contacts.
   std::string t_json, q_json, pose_json, cs_json, cp_json, cf_json;
@@ -352,9 +380,9 @@ ReplayPage BuildReplayPage(const ReplayInput& in) {
     }
   }
   cs_json += Cat({",", std::to_string(contact_count)});
-  d += Cat({",\"frames\":{\"count\":", std::to_string(frames.size()), ",\"nq\":", std::to_string(in.robot.num_positions()),
-            ",\"t\":[", t_json, "],\"q\":[", q_json, "],\"pose\":[", pose_json, "],\"contacts\":{\"start\":[", cs_json,
-            "],\"p\":[", cp_json, "],\"f\":[", cf_json, "]}}"});
+  d += Cat({",\"frames\":{\"count\":", std::to_string(frames.size()), ",\"nq\":",
+            std::to_string(in.robot.num_positions()), ",\"t\":[", t_json, "],\"q\":[", q_json, "],\"pose\":[",
+            pose_json, "],\"contacts\":{\"start\":[", cs_json, "],\"p\":[", cp_json, "],\"f\":[", cf_json, "]}}"});
 
   // The planned discrete flight, and the simulated one.
   const double h = plan.options.time_step_s;
@@ -384,9 +412,9 @@ ReplayPage BuildReplayPage(const ReplayInput& in) {
   // What the test checks the page against: C++'s own numbers at the release frame.
   const Frame& rf = frames[release_frame];
   const int hand = plan.grasp.hand_link;
-  d += Cat({",\"check\":{\"release_frame\":", std::to_string(release_frame), ",\"t\":", Num(rf.t_s, 6), ",\"thrown\":",
-            Vec(rf.X_WThrown.translation()), ",\"hand_link\":", Str(in.robot.links()[hand].name), ",\"hand\":",
-            Vec(ComputeLinkPose(in.robot, rf.q, hand, X_WBase).translation()), "}"});
+  d += Cat({",\"check\":{\"release_frame\":", std::to_string(release_frame), ",\"t\":", Num(rf.t_s, 6),
+            ",\"thrown\":", Vec(rf.X_WThrown.translation()), ",\"hand_link\":", Str(in.robot.links()[hand].name),
+            ",\"hand\":", Vec(ComputeLinkPose(in.robot, rf.q, hand, X_WBase).translation()), "}"});
 
   // The default view: across the throw from the side away from the robot, so that the arm does
   // not hide the flight.

@@ -100,7 +100,8 @@ class JsonTrajectoryReader {
       const JsonValue* a = p.Find("accelerations");
       if (v && !v->AsArray().empty()) knot.qd = Numbers(*v, n, what + ".velocities");
       if (a && !a->AsArray().empty()) knot.qdd = Numbers(*a, n, what + ".accelerations");
-      if (!knots.empty() && (knot.qd.size() != knots.front().qd.size() || knot.qdd.size() != knots.front().qdd.size())) {
+      if (!knots.empty() &&
+          (knot.qd.size() != knots.front().qd.size() || knot.qdd.size() != knots.front().qdd.size())) {
         Fail(p, what + ": every point must carry the same fields (velocities, accelerations) as the first");
       }
       if (knot.qdd.size() > 0 && knot.qd.size() == 0) Fail(p, what + ": accelerations need velocities");
@@ -127,12 +128,14 @@ class JsonTrajectoryReader {
       for (std::size_t i = 0; i < items.size(); ++i) {
         const std::string what = "phases[" + std::to_string(i) + "]";
         const std::string& phase = items[i].At("phase").AsString();
-        if (!IsValidPhaseLabel(phase)) Fail(items[i], what + ": \"" + phase + "\" may hold only letters, digits, '_', '-' and '.'");
+        if (!IsValidPhaseLabel(phase))
+          Fail(items[i], what + ": \"" + phase + "\" may hold only letters, digits, '_', '-' and '.'");
         knot_for(items[i], what).phase = phase;
       }
     }
     std::optional<double> release;
-    if (const JsonValue* r = root.Find("release_time")) release = static_cast<double>(Nanoseconds(*r, "release_time")) * 1e-9;
+    if (const JsonValue* r = root.Find("release_time"))
+      release = static_cast<double>(Nanoseconds(*r, "release_time")) * 1e-9;
     return {JointTrajectory(robot_, names, std::move(knots)), release};
   }
 
@@ -142,7 +145,8 @@ class JsonTrajectoryReader {
 
 }  // namespace
 
-TrajectoryJson ParseTrajectoryJson(std::string_view json_text, const std::string& source_name, const RobotModel& robot) {
+TrajectoryJson ParseTrajectoryJson(std::string_view json_text, const std::string& source_name,
+                                   const RobotModel& robot) {
   const JsonValue root = ParseJson(json_text, source_name);
   return JsonTrajectoryReader(source_name, robot).Read(root);
 }

@@ -14,7 +14,7 @@
 namespace ringtoss {
 
 struct TrajectoryJson {
-  JointTrajectory trajectory;           // starts at t = 0 (time_from_start)
+  JointTrajectory trajectory;            // starts at t = 0 (time_from_start)
   std::optional<double> release_time_s;  // "release_time", when present
 };
 

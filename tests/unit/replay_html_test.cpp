@@ -43,8 +43,8 @@ class ReplayHtmlTest : public ::testing::Test {
     shell::ExecuteLine(session_, "plan");
   }
   plot::ReplayInput Input(const RobotModel& robot) {
-    plot::ReplayInput in{.scene = session_.scene->scene(), .robot = robot, .plan = *session_.plan,
-                         .q_start = session_.scene->q()};
+    plot::ReplayInput in{
+        .scene = session_.scene->scene(), .robot = robot, .plan = *session_.plan, .q_start = session_.scene->q()};
     in.three_js = kFakeThree;
     in.title = "test";
     in.gripper_closed_gap_m = session_.RequireWorld().gripper_min_width_m();
@@ -109,7 +109,9 @@ TEST_F(ReplayHtmlTest, PlanAloneIsCarriedThenFliesToTheGoal) {
   EXPECT_LT((p_end - plan.p_goal_W).norm(), 1e-3) << p_end.transpose();
   // At t = 0 it lies where the scene puts it.
   EXPECT_LT((Eigen::Vector3d(pose[0].AsNumber(), pose[1].AsNumber(), pose[2].AsNumber()) -
-             session_.scene->scene().ring.X_WRing.translation()).norm(), 1e-5);
+             session_.scene->scene().ring.X_WRing.translation())
+                .norm(),
+            1e-5);
 }
 
 TEST_F(ReplayHtmlTest, MeshVisualIsDrawnAsTheCollisionShapesWithANote) {
@@ -126,7 +128,8 @@ TEST_F(ReplayHtmlTest, MeshVisualIsDrawnAsTheCollisionShapesWithANote) {
   ASSERT_EQ(robot.links()[robot.GetLinkIndex("iiwa_link_7")].mesh_visuals.size(), 1u);
   const plot::ReplayPage page = plot::BuildReplayPage(Input(robot));
   ASSERT_EQ(page.notes.size(), 1u);
-  EXPECT_EQ(page.notes[0], "link iiwa_link_7: visual mesh package://x/flange.stl is not read; drawn as its collision shapes");
+  EXPECT_EQ(page.notes[0],
+            "link iiwa_link_7: visual mesh package://x/flange.stl is not read; drawn as its collision shapes");
   const JsonValue d = PageData(page.html);
   const JsonValue& link7 = d.At("robot").At("links").AsArray()[robot.GetLinkIndex("iiwa_link_7")];
   const auto& shapes = link7.At("shapes").AsArray();

@@ -2,8 +2,9 @@
 // at three instants (the end of the run, and two instants replayed by following the exported JSON
 // trajectory); the JSON log's shape; the --every selection keeping both release instants.
 
-#include <gtest/gtest.h>
+#include "core/execution/run_log.h"
 
+#include <gtest/gtest.h>
 #include <unistd.h>  // getpid: a folder per test process
 
 #include <cmath>
@@ -14,7 +15,6 @@
 #include <string>
 
 #include "core/errors.h"
-#include "core/execution/run_log.h"
 #include "core/text/json.h"
 #include "shell/command_table.h"
 #include "shell/script_runner.h"
@@ -57,11 +57,18 @@ std::map<std::string, double> ParseState(const std::string& text) {
 
 // The log column holding a `state` key.
 std::string LogColumn(const std::string& key) {
-  static const std::map<std::string, std::string> ring = {
-      {"ring.x", "ring_x_m"},         {"ring.y", "ring_y_m"},         {"ring.z", "ring_z_m"},
-      {"ring.roll", "ring_roll_rad"}, {"ring.pitch", "ring_pitch_rad"}, {"ring.yaw", "ring_yaw_rad"},
-      {"ring.vx", "ring_vx_mps"},     {"ring.vy", "ring_vy_mps"},     {"ring.vz", "ring_vz_mps"},
-      {"gripper.width_m", "gripper_width_m"}, {"gripper.force_N", "gripper_force_N"}, {"t_s", "time_s"}};
+  static const std::map<std::string, std::string> ring = {{"ring.x", "ring_x_m"},
+                                                          {"ring.y", "ring_y_m"},
+                                                          {"ring.z", "ring_z_m"},
+                                                          {"ring.roll", "ring_roll_rad"},
+                                                          {"ring.pitch", "ring_pitch_rad"},
+                                                          {"ring.yaw", "ring_yaw_rad"},
+                                                          {"ring.vx", "ring_vx_mps"},
+                                                          {"ring.vy", "ring_vy_mps"},
+                                                          {"ring.vz", "ring_vz_mps"},
+                                                          {"gripper.width_m", "gripper_width_m"},
+                                                          {"gripper.force_N", "gripper_force_N"},
+                                                          {"t_s", "time_s"}};
   if (const auto it = ring.find(key); it != ring.end()) return it->second;
   const std::size_t dot = key.rfind('.');
   const std::string joint = key.substr(0, dot), field = key.substr(dot + 1);

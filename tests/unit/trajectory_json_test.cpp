@@ -83,17 +83,24 @@ TEST(TrajectoryJsonTest, ErrorsNameTheFileLineAndMember) {
   EXPECT_EQ(ErrorOf(R"({"joint_names": ["iiwa_joint_1"], "points": []})"), "t.json:1: the trajectory has no points");
   EXPECT_EQ(ErrorOf("{\"joint_names\": [\"iiwa_joint_1\"],\n\"points\": [\n" + point0 + ",\n" + point0 + "]}"),
             "t.json:4: points[1]: time_from_start must increase from point to point");
-  EXPECT_EQ(ErrorOf(R"({"joint_names": ["iiwa_joint_1"], "points": [{"positions": [0, 1], "time_from_start": {"sec": 0, "nanosec": 0}}]})"),
-            "t.json:1: points[0].positions has 2 entries, expected 1 (one per joint name)");
-  EXPECT_EQ(ErrorOf(R"({"joint_names": ["iiwa_joint_1"], "points": [{"positions": [3.1], "time_from_start": {"sec": 0, "nanosec": 0}}]})"),
-            "t.json:1: points[0]: iiwa_joint_1 position 3.1 is outside its limits [-2.967060, 2.967060]");
-  EXPECT_EQ(ErrorOf(R"({"joint_names": ["iiwa_joint_1"], "points": [{"positions": [0], "time_from_start": {"sec": 0.5, "nanosec": 0}}]})"),
-            "t.json:1: points[0].time_from_start: sec must be a whole number >= 0 and nanosec a whole number in [0, 1e9)");
+  EXPECT_EQ(
+      ErrorOf(
+          R"({"joint_names": ["iiwa_joint_1"], "points": [{"positions": [0, 1], "time_from_start": {"sec": 0, "nanosec": 0}}]})"),
+      "t.json:1: points[0].positions has 2 entries, expected 1 (one per joint name)");
+  EXPECT_EQ(
+      ErrorOf(
+          R"({"joint_names": ["iiwa_joint_1"], "points": [{"positions": [3.1], "time_from_start": {"sec": 0, "nanosec": 0}}]})"),
+      "t.json:1: points[0]: iiwa_joint_1 position 3.1 is outside its limits [-2.967060, 2.967060]");
+  EXPECT_EQ(
+      ErrorOf(
+          R"({"joint_names": ["iiwa_joint_1"], "points": [{"positions": [0], "time_from_start": {"sec": 0.5, "nanosec": 0}}]})"),
+      "t.json:1: points[0].time_from_start: sec must be a whole number >= 0 and nanosec a whole number in [0, 1e9)");
   EXPECT_EQ(ErrorOf(R"({"joint_names": ["iiwa_joint_1"], "points": [)" + point0 +
                     R"(], "gripper": [{"width_m": 0.1, "time_from_start": {"sec": 0, "nanosec": 5}}]})"),
             "t.json:1: gripper[0]: no point has this time_from_start");
   EXPECT_EQ(ErrorOf(R"({"joint_names": ["iiwa_joint_1"]})"), "t.json: line 1: the object has no \"points\" member");
-  EXPECT_EQ(ErrorOf(R"({"joint_names": "iiwa_joint_1", "points": []})"), "t.json: line 1: expected an array, got a string");
+  EXPECT_EQ(ErrorOf(R"({"joint_names": "iiwa_joint_1", "points": []})"),
+            "t.json: line 1: expected an array, got a string");
   EXPECT_EQ(ErrorOf("{\"joint_names\": [\n\"iiwa_joint_1\" \"x\"]}"), "t.json:2: expected ',' or ']' in an array");
 }
 
