@@ -16,6 +16,8 @@ packages=(
   libompl-dev   # transit moves around obstacles (RRTConnect)
   libfcl-dev    # the collision benchmark's peer (tests/bench/collision_bench.cpp)
   librsvg2-dev librsvg2-bin   # the plot tests rasterise SVG with librsvg; rsvg-convert for looking at plots
+  libjs-three                 # three.js, inlined into the page by `export replay`
+  chromium nodejs             # the browser tests open that page in headless Chromium (tests/browser)
 )
 
 missing=()

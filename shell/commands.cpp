@@ -15,6 +15,7 @@ CommandTable BuildCommandTable() {
   RegisterPlotCommands(table);
   RegisterExperimentCommands(table);
   RegisterCollisionCommands(table);
+  RegisterExportCommands(table);
   return table;
 }
 

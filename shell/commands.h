@@ -17,5 +17,6 @@ void RegisterSlipCommands(CommandTable& table);        // analyze slip, export s
 void RegisterPlotCommands(CommandTable& table);        // plot circle|flight|joints|reach|slip|sweep|trials, analyze reach
 void RegisterExperimentCommands(CommandTable& table);  // sweep, trials
 void RegisterCollisionCommands(CommandTable& table);   // show collisions
+void RegisterExportCommands(CommandTable& table);      // export trajectory, export log, export replay
 
 }  // namespace ringtoss::shell

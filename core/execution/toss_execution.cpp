@@ -43,6 +43,7 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
   auto step = [&] {
     world.Step();
     watch.Observe(world);
+    if (options.after_step) options.after_step(world);
   };
   // Steps until plan time reaches t (to within roundoff of the step grid).
   auto step_until = [&](double t_s, auto&& each_step) {
@@ -61,6 +62,7 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
     }
   }
   world.FollowTrajectory(JointTrajectory(robot, plan.joint_names, knots));
+  if (options.after_step) options.after_step(world);
   const int hand = plan.grasp.hand_link;
   const double grasped_at_s = SegmentEnd(plan, "close");
   step_until(grasped_at_s, [] {});
