@@ -7,6 +7,7 @@
 #include "core/analysis/flight.h"
 #include "core/errors.h"
 #include "core/kinematics/kinematics.h"
+#include "core/physics/ring_shape.h"
 #include "core/planning/plan_clearance.h"
 #include "core/planning/transit_planner.h"
 #include "core/text/number_text.h"
@@ -31,7 +32,6 @@ constexpr double kClearanceWindow_s = 0.3;
 // From when the opening pads have left the tube (8 mm at 0.42 m/s): before, they touch it by design.
 constexpr double kClearanceStart_s = 0.02;
 constexpr double kMaxStop_s = 5.0;
-constexpr double kRingClearanceSlack_m = 0.003;
 constexpr double kFollowThroughMargin_m = 5e-4;
 
 class KnotBuilder {
@@ -241,10 +241,15 @@ double CylinderDistance(const Eigen::Vector3d& p_C, double radius_m, double leng
   return std::hypot(std::max(dr, 0.0), std::max(dz, 0.0)) + std::min(std::max(dr, dz), 0.0);
 }
 
-// Distance from p (in the held frame) to the thrown body: the ring's torus or the peg's cylinder.
+// Distance from p (in the held frame) to the thrown body: the peg's cylinder, or the ring's solid:
+// the torus cut to |z| <= h(φ) by its profile (flats, the notch). For the cut, max(torus, slab) is
+// a lower bound on the distance (exact off the cut's edges): conservative.
 double HeldBodyDistance(const Scene& scene, const Eigen::Vector3d& p_H) {
   if (scene.game == Game::kPegIntoRing) return CylinderDistance(p_H, scene.peg.radius_m, scene.peg.length_m);
-  return TorusDistance(p_H, scene.ring.major_radius_m, scene.ring.minor_radius_m);
+  const double torus_m = TorusDistance(p_H, scene.ring.major_radius_m, scene.ring.minor_radius_m);
+  if (scene.ring.profile == RingProfile::kRound) return torus_m;
+  const double h_m = RingProfileHalfHeight(scene.ring, RingShapeOptions{}, std::atan2(p_H.y(), p_H.x()));
+  return std::max(torus_m, std::abs(p_H.z()) - h_m);
 }
 
 // The smallest distance between the flying body (the release state's discrete flight, spinning
@@ -587,10 +592,8 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
     }
     std::optional<size_t> chosen;
     ClearanceEvent nearest_scene;  // of the options tried, for the refusal
-    // The hand must stay off the flying ring (the flight check), then clear of the scene. The
-    // flight check takes the ring for a full torus sampled at box points (a dented ring's notch,
-    // where the pads are, is further away), so down to -3 mm is acceptable.
-    const double ring_floor_m = -kRingClearanceSlack_m;
+    // The hand must stay off the flying ring (the flight check), then clear of the scene.
+    const double ring_floor_m = 0.0;
     for (size_t i : order) {
       if (tried[i].ring_clearance_m < ring_floor_m) break;
       std::vector<TrajectoryKnot> tail;
