@@ -1,13 +1,17 @@
 #include "shell/cli.h"
 
+#include <cstring>
 #include <istream>
+#include <new>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "core/errors.h"
+#include "core/text/quote_text.h"
 #include "shell/repl.h"
 #include "shell/script_runner.h"
+#include "shell/stdout_buffer.h"
 
 namespace ringtoss::shell {
 namespace {
@@ -80,10 +84,10 @@ Options ParseArgs(int argc, const char* const* argv) {
     } else if (!only_files && arg == "--") {
       only_files = true;
     } else if (!only_files && arg.size() > 1 && arg[0] == '-') {
-      throw InputError("unknown option '" + arg + "' (see ringtoss --help)");
+      throw InputError("unknown option " + QuotedWord(arg) + " (see ringtoss --help)");
     } else if (IsSceneFile(arg)) {
       if (!options.scene.empty()) {
-        throw InputError("two scene files given ('" + options.scene + "' and '" + arg + "'); load one, or use -c 'load FILE'");
+        throw InputError("two scene files given (" + QuotedWord(options.scene) + " and " + QuotedWord(arg) + "); load one, or use -c 'load FILE'");
       }
       options.scene = arg;
     } else {
@@ -97,23 +101,26 @@ Options ParseArgs(int argc, const char* const* argv) {
 // Prints an error in the FILE:LINE: error: MESSAGE form.
 void Report(std::ostream& out, std::ostream& err, const std::string& where, const Error& e) {
   out.flush();
+  // Messages quote what files and commands held: never pass a terminal escape on.
   if (dynamic_cast<const ScriptError*>(&e)) {
-    err << e.what() << "\n";
+    err << WithoutControlBytes(e.what()) << "\n";
     return;
   }
   const auto* input = dynamic_cast<const InputError*>(&e);
   if (where.empty() && input && !input->where().empty()) {
     // A file error of its own (a scene file on the command line): FILE:LINE: error: MESSAGE.
-    err << input->where() << ": error: " << input->message() << "\n";
+    err << WithoutControlBytes(input->where() + ": error: " + input->message()) << "\n";
   } else {
-    err << (where.empty() ? "" : where + ": ") << "error: " << e.what() << "\n";
+    err << WithoutControlBytes((where.empty() ? "" : where + ": ") + "error: " + e.what()) << "\n";
   }
 }
 
 }  // namespace
 
-int RunMain(int argc, const char* const* argv, bool terminal, std::istream& in, std::ostream& out,
-            std::ostream& err) {
+namespace {
+
+int RunMainUnchecked(int argc, const char* const* argv, bool terminal, std::istream& in, std::ostream& out,
+                     std::ostream& err) {
   Options options;
   try {
     options = ParseArgs(argc, argv);
@@ -166,11 +173,32 @@ int RunMain(int argc, const char* const* argv, bool terminal, std::istream& in, 
   } catch (const Error& e) {
     Report(out, err, "", e);
     return 1;
+  } catch (const std::bad_alloc&) {
+    out.flush();
+    err << "ringtoss: error: out of memory\n";
+    return 1;
   } catch (const std::exception& e) {
     out.flush();
-    err << "error: internal error: " << e.what() << "\n";
+    err << "ringtoss: error: internal error: " << e.what() << "\n";
     return 1;
   }
+}
+
+}  // namespace
+
+int RunMain(int argc, const char* const* argv, bool terminal, std::istream& in, std::ostream& out,
+            std::ostream& err) {
+  const int status = RunMainUnchecked(argc, argv, terminal, in, out, err);
+  // Output that could not be written is a failure, not a success with nothing to show.
+  out.flush();
+  if (!out) {
+    const auto* buffer = dynamic_cast<const StdoutBuffer*>(out.rdbuf());
+    const int error = buffer ? buffer->error() : 0;
+    err << "ringtoss: error: cannot write standard output" << (error != 0 ? std::string(": ") + std::strerror(error) : "")
+        << "\n";
+    return 1;
+  }
+  return status;
 }
 
 }  // namespace ringtoss::shell

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/errors.h"
+#include "core/text/quote_text.h"
 
 namespace ringtoss::shell {
 namespace {
@@ -28,17 +29,7 @@ std::string JoinChoices(const std::vector<std::string>& choices) {
   return text;
 }
 
-std::string Quote(std::string_view word) {
-  std::string text = "'";
-  for (const char c : word) {
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
-      text += '?';
-    } else {
-      text += c;
-    }
-  }
-  return text + "'";
-}
+std::string Quote(std::string_view word) { return QuotedWord(word); }
 
 bool Accepts(ArgKind kind, const std::vector<std::string>& choices, std::string_view word) {
   switch (kind) {

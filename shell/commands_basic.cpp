@@ -3,6 +3,7 @@
 #include <ostream>
 
 #include "core/errors.h"
+#include "core/text/quote_text.h"
 #include "shell/commands.h"
 #include "shell/format.h"
 #include "shell/script_runner.h"
@@ -40,7 +41,7 @@ void Help(CommandContext& c) {
     return;
   }
   const auto family = table.WithPrefix(words);
-  if (family.empty()) throw InputError("no command named '" + name + "' (type 'help' for the list)");
+  if (family.empty()) throw InputError("no command named " + QuotedWord(name) + " (type 'help' for the list)");
   for (const Command* command : family) out << "  " << command->Usage() << "\n      " << command->summary << "\n";
 }
 

@@ -6,10 +6,13 @@
 
 #include "core/analysis/launch.h"
 #include "core/errors.h"
+#include "core/text/quote_text.h"
 #include "core/physics/run_until.h"
+#include "core/text/number_text.h"
 #include "core/trajectory/trajectory_csv.h"
 #include "shell/commands.h"
 #include "shell/format.h"
+#include "shell/long_work.h"
 #include "shell/session.h"
 #include "shell/vector_args.h"
 
@@ -23,22 +26,51 @@ void PrintTime(Session& session) { session.out << "t_s: " << Fixed(session.world
 // Steps a whole number of time steps for a duration (rounded to the nearest step).
 long long StepsFor(const PhysicsWorld& world, double duration_s) {
   if (!std::isfinite(duration_s) || duration_s < 0 || duration_s > 3600) {
-    throw InputError("SECONDS must be >= 0 and <= 3600, got " + Fixed(duration_s));
+    throw InputError("SECONDS must be >= 0 and <= 3600, got " + ShortestText(duration_s));
   }
-  return std::llround(duration_s / world.settings().time_step_s);
+  return StepCountFor(duration_s, world.settings().time_step_s, "SECONDS");
+}
+
+// Ctrl-C stops the stepping after the step under way; the world keeps that last good state. At
+// the prompt the command then ends normally; in a script it is an error (the script stops).
+void InterruptedAt(Session& session, const std::string& what) {
+  const std::string message = "interrupted (Ctrl-C) " + what + "; the state is the last step's";
+  if (!session.interactive) throw Error(message);
+  session.out << message << "\n";
+}
+
+// Steps n times unless interrupted; returns the steps taken.
+long long StepInterruptibly(Session& session, PhysicsWorld& world, long long n, const std::string& label) {
+  LongWork work(session, label);
+  long long done = 0;
+  while (done < n && !work.interrupted()) {
+    world.Step();
+    ++done;
+  }
+  return done;
 }
 
 void StepCommand(CommandContext& c) {
   PhysicsWorld& world = c.session.RequireWorld();
   const long long n = c.args.has("N") ? c.args.integer("N") : 1;
-  if (n < 0 || n > 10'000'000) throw InputError("N must be 0..10000000, got " + std::to_string(n));
-  world.Step(static_cast<int>(n));
+  if (n < 0 || n > kMaxStepsPerRun) {
+    throw InputError("N must be 0.." + std::to_string(kMaxStepsPerRun) + ", got " + std::to_string(n));
+  }
+  const long long done = StepInterruptibly(c.session, world, n, "step");
+  if (done < n) {
+    InterruptedAt(c.session, "after " + std::to_string(done) + " of " + std::to_string(n) + " steps at t_s " +
+                                 Fixed(world.time_s()));
+  }
   PrintTime(c.session);
 }
 
 void RunCommand(CommandContext& c) {
   PhysicsWorld& world = c.session.RequireWorld();
-  world.Step(static_cast<int>(StepsFor(world, c.args.number("SECONDS"))));
+  const long long n = StepsFor(world, c.args.number("SECONDS"));
+  const double end_s = world.time_s() + static_cast<double>(n) * world.settings().time_step_s;
+  if (StepInterruptibly(c.session, world, n, "run") < n) {
+    InterruptedAt(c.session, "at t_s " + Fixed(world.time_s()) + " of " + Fixed(end_s));
+  }
   PrintTime(c.session);
 }
 
@@ -47,7 +79,12 @@ void RunUntilCommand(CommandContext& c) {
   const StopCondition condition = c.args.word("CONDITION") == "rest" ? StopCondition::kRest : StopCondition::kLanded;
   const double timeout_s = c.args.has("TIMEOUT_S") ? c.args.number("TIMEOUT_S") : kDefaultRunTimeout_s;
   const double start_s = world.time_s();
-  const RunResult result = RunUntil(world, condition, timeout_s);
+  LongWork work(c.session, "run until");
+  const RunResult result = RunUntil(world, condition, timeout_s, RestCriteria{}, work.control().cancel);
+  if (result.interrupted) {
+    InterruptedAt(c.session, "at t_s " + Fixed(result.t_s) + ", " + StopConditionName(condition) + " not reached");
+    return;
+  }
   c.session.out << StopConditionName(condition) << ": "
                 << (result.reached ? "reached" : "not reached within " + Fixed(timeout_s) + " s") << " at t_s "
                 << Fixed(result.t_s) << " (after " << Fixed(result.t_s - start_s) << " s)\n";
@@ -133,13 +170,13 @@ void SetFriction(CommandContext& c) {
   if (extra.size() % 2 != 0) throw InputError("expected keyword-value pairs after MU: spinning S, rolling R");
   for (std::size_t i = 0; i < extra.size(); i += 2) {
     const auto number = ParseNumber(extra[i + 1]);
-    if (!number) throw InputError(extra[i] + " needs a finite number, got '" + extra[i + 1] + "'");
+    if (!number) throw InputError(ShortWord(extra[i]) + " needs a finite number, got " + QuotedWord(extra[i + 1]));
     if (extra[i] == "spinning" && !value.spinning_m) {
       value.spinning_m = *number;
     } else if (extra[i] == "rolling" && !value.rolling_m) {
       value.rolling_m = *number;
     } else {
-      throw InputError("expected 'spinning S' or 'rolling R' (each at most once), got '" + extra[i] + "'");
+      throw InputError("expected 'spinning S' or 'rolling R' (each at most once), got " + QuotedWord(extra[i]));
     }
   }
   c.session.RequireWorld().SetFriction(body, value.friction, value.spinning_m, value.rolling_m);
@@ -153,7 +190,10 @@ void SetFriction(CommandContext& c) {
 
 void SetTimestep(CommandContext& c) {
   const double h = c.args.number("S");
-  if (h <= 0 || h > 0.01) throw InputError("time step must be > 0 and <= 0.01 s, got " + Fixed(h, 9));
+  if (!TimeStepInRange(h)) {
+    throw InputError("time step must be >= " + ShortestText(kMinTimeStep_s) + " and <= " +
+                     ShortestText(kMaxTimeStep_s) + " s, got " + ShortestText(h));
+  }
   if (c.session.world) c.session.world->SetTimeStep(h);
   c.session.physics_settings.time_step_s = h;
   c.session.time_step_overridden = true;
@@ -312,7 +352,7 @@ void RegisterPhysicsCommands(CommandTable& table) {
              .usage = "set friction BODY MU [spinning S] [rolling R]"});
   table.Add({.name = "set timestep",
              .args = {{.name = "S", .kind = ArgKind::kNumber}},
-             .summary = "set the physics time step in seconds (0 < S <= 0.01)",
+             .summary = "set the physics time step in seconds (1e-05 <= S <= 0.01)",
              .help = "Acts at once and is kept across 'reset' (otherwise the scene's time_step is used).",
              .handler = SetTimestep});
   table.Add({.name = "set solver iterations",

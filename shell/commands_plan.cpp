@@ -11,6 +11,7 @@
 #include "core/analysis/launch.h"
 #include "core/execution/miss_reason.h"
 #include "core/errors.h"
+#include "core/text/quote_text.h"
 #include "core/math/pose.h"
 #include "core/trajectory/trajectory_csv.h"
 #include "shell/commands.h"
@@ -259,7 +260,7 @@ void ExportTrajectoryCommand(CommandContext& c) {
   } else if (EndsWith(file, ".json")) {
     WriteTrajectoryJson(path, trajectory, period_s);
   } else {
-    throw InputError("FILE must end in .csv or .json, got '" + file + "'");
+    throw InputError("FILE must end in .csv or .json, got " + QuotedWord(file));
   }
   c.session.out << "exported " << trajectory.knots().size() << " knots, " << Fixed(trajectory.duration_s())
                 << " s, sampled every " << Fixed(period_s) << " s to " << file << "\n";
@@ -269,7 +270,7 @@ void ExportFlightCommand(CommandContext& c) {
   RequireCurrentPlan(c.session);
   if (!c.session.execution) throw InputError("nothing executed yet: run 'execute' or 'toss' first");
   const std::string& file = c.args.word("FILE");
-  if (!EndsWith(file, ".csv")) throw InputError("FILE must end in .csv, got '" + file + "'");
+  if (!EndsWith(file, ".csv")) throw InputError("FILE must end in .csv, got " + QuotedWord(file));
   const ExecutionReport& r = *c.session.execution;
   std::ostringstream text;
   const bool peg_game = r.game == Game::kPegIntoRing;
@@ -288,11 +289,7 @@ void ExportFlightCommand(CommandContext& c) {
          << "," << Fixed(s.state.w_WB.x(), 9) << "," << Fixed(s.state.w_WB.y(), 9) << ","
          << Fixed(s.state.w_WB.z(), 9) << "\n";
   }
-  const std::filesystem::path path = c.session.ResolvePath(file);
-  std::ofstream out(path, std::ios::binary);
-  out << text.str();
-  out.close();
-  if (!out) throw InputError(file, "cannot write the file");
+  c.session.WriteOutputFile(file, text.str(), "the flight samples");
   c.session.out << "exported " << r.flight.size() << " flight samples to " << file << "\n";
 }
 

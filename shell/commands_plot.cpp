@@ -11,6 +11,7 @@
 
 #include "core/analysis/reach_map.h"
 #include "core/errors.h"
+#include "core/text/quote_text.h"
 #include "core/plot/chart.h"
 #include "core/plot/experiment_figures.h"
 #include "core/plot/reach_figure.h"
@@ -32,10 +33,7 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 void WriteFigure(Session& session, const std::string& kind, const std::string& file, const plot::Figure& figure) {
   const std::string svg = plot::RenderSvg(figure);
   const plot::FigureLayout layout = plot::Layout(figure);
-  std::ofstream stream(session.ResolvePath(file), std::ios::binary);
-  stream << svg;
-  stream.close();
-  if (!stream) throw InputError(file, "cannot write the file");
+  session.WriteOutputFile(file, svg, "the plot");
   session.out << "plot " << kind << ": " << file << " (" << figure.panels.size()
               << (figure.panels.size() == 1 ? " panel, " : " panels, ") << Fixed(layout.width_px, 0) << " x "
               << Fixed(layout.height_px, 0) << " px, " << svg.size() << " bytes)\n";
@@ -43,7 +41,7 @@ void WriteFigure(Session& session, const std::string& kind, const std::string& f
 
 const std::string& SvgFile(const Args& args) {
   const std::string& file = args.word("FILE");
-  if (!EndsWith(file, ".svg")) throw InputError("FILE must end in .svg, got '" + file + "'");
+  if (!EndsWith(file, ".svg")) throw InputError("FILE must end in .svg, got " + QuotedWord(file));
   return file;
 }
 

@@ -10,6 +10,7 @@
 
 #include "core/analysis/slip_analysis.h"
 #include "core/errors.h"
+#include "core/text/quote_text.h"
 #include "shell/commands.h"
 #include "shell/current_plan.h"
 #include "shell/format.h"
@@ -200,7 +201,7 @@ void ExportSlipCommand(CommandContext& c) {
   if (!session.slip) throw InputError("no slip analysis yet: run 'analyze slip' first");
   const std::string& file = c.args.word("FILE");
   if (file.size() < 4 || file.compare(file.size() - 4, 4, ".csv") != 0) {
-    throw InputError("FILE must end in .csv, got '" + file + "'");
+    throw InputError("FILE must end in .csv, got " + QuotedWord(file));
   }
   const SlipAnalysis& a = *session.slip;
   const ExecutionReport* run = session.execution && !session.execution->ideal_grasp ? &*session.execution : nullptr;
@@ -221,11 +222,7 @@ void ExportSlipCommand(CommandContext& c) {
     else text << ",";
     text << "\n";
   }
-  const std::filesystem::path path = session.ResolvePath(file);
-  std::ofstream out(path, std::ios::binary);
-  out << text.str();
-  out.close();
-  if (!out) throw InputError(file, "cannot write the file");
+  session.WriteOutputFile(file, text.str(), "the slip samples");
   session.out << "exported " << a.samples.size() << " slip samples to " << file << "\n";
 }
 

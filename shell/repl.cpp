@@ -7,9 +7,12 @@
 #include <cstdlib>
 #include <ostream>
 #include <cerrno>
+#include <new>
+#include <optional>
 #include <string>
 
 #include "shell/completion.h"
+#include "shell/history_file.h"
 #include "shell/script_runner.h"
 
 namespace ringtoss::shell {
@@ -23,10 +26,13 @@ void RunPromptLine(Session& session, const std::string& line, std::ostream& err)
     ExecuteLine(session, line);
   } catch (const ScriptError& e) {
     session.out.flush();
-    err << e.what() << "\n";
+    err << WithoutControlBytes(e.what()) << "\n";
+  } catch (const std::bad_alloc&) {
+    session.out.flush();
+    err << "error: out of memory (the state is unchanged)\n";
   } catch (const std::exception& e) {
     session.out.flush();
-    err << "error: " << e.what() << "\n";
+    err << "error: " << WithoutControlBytes(e.what()) << "\n";
   }
   session.out.flush();
 }
@@ -77,11 +83,22 @@ int RunEditLine(Session& session, std::ostream& err) {
   history(hist, &event, H_SETSIZE, 1000);
   history(hist, &event, H_SETUNIQUE, 1);
   const std::filesystem::path history_path = HistoryPath();
+  std::optional<HistoryFile> history_file;
+  bool history_warned = false;  // an unwritable history is said once, not after every line
+  auto warn = [&](const std::string& problem) {
+    if (history_warned) return;
+    history_warned = true;
+    err << "warning: " << problem << " (this session's history is not saved)\n" << std::flush;
+  };
   if (!history_path.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(history_path.parent_path(), ec);
-    history(hist, &event, H_LOAD, history_path.c_str());
+    history_file.emplace(history_path);
+    std::string problem;
+    for (const std::string& entry : history_file->Load(&problem)) history(hist, &event, H_ENTER, entry.c_str());
+    if (!problem.empty()) warn(problem);
   }
+  std::string last_saved;
   el_set(el, EL_CLIENTDATA, &session);
   el_set(el, EL_PROMPT, Prompt);
   el_set(el, EL_EDITOR, "emacs");
@@ -107,7 +124,10 @@ int RunEditLine(Session& session, std::ostream& err) {
     while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     history(hist, &event, H_ENTER, line.c_str());
-    if (!history_path.empty()) history(hist, &event, H_SAVE, history_path.c_str());
+    if (history_file && line != last_saved) {
+      if (const auto problem = history_file->Append(line)) warn(*problem);
+      last_saved = line;
+    }
     RunPromptLine(session, line, err);
   }
   history_end(hist);
@@ -136,8 +156,15 @@ int RunRepl(Session& session, bool terminal, std::istream& in, std::ostream& err
   std::string line;
   while (!session.quit_requested) {
     session.out << kPrompt << std::flush;
-    if (!std::getline(in, line)) {
+    const LineRead read = ReadBoundedLine(in, line);
+    if (read == LineRead::kEnd) {
       session.out << "\n";
+      break;
+    }
+    if (read == LineRead::kTooLong) {
+      // Not a person typing (a binary file, /dev/zero): stop rather than read on without end.
+      session.out.flush();
+      err << "error: " << LineTooLongMessage() << "; stopped reading\n";
       break;
     }
     RunPromptLine(session, line, err);

@@ -45,13 +45,47 @@ void ExecuteLine(Session& session, std::string_view line) {
   }
 }
 
+LineRead ReadBoundedLine(std::istream& input, std::string& line, std::size_t max_bytes) {
+  line.clear();
+  std::streambuf* buffer = input.rdbuf();
+  if (!buffer || !input.good()) return LineRead::kEnd;
+  bool any = false;
+  for (;;) {
+    int c = 0;
+    try {
+      c = buffer->sbumpc();
+    } catch (...) {
+      input.setstate(std::ios::badbit);
+      return LineRead::kEnd;
+    }
+    if (c == std::char_traits<char>::eof()) {
+      input.setstate(std::ios::eofbit);
+      return any ? LineRead::kLine : LineRead::kEnd;
+    }
+    any = true;
+    if (c == '\n') return LineRead::kLine;
+    if (line.size() >= max_bytes) return LineRead::kTooLong;
+    line.push_back(static_cast<char>(c));
+  }
+}
+
+std::string LineTooLongMessage() {
+  return "line longer than " + std::to_string(kMaxLineBytes) + " bytes (not a script?)";
+}
+
 void RunStream(Session& session, std::istream& input, const std::string& source_name) {
   std::string line;
   int line_number = 0;
-  while (!session.quit_requested && std::getline(input, line)) {
+  while (!session.quit_requested) {
+    const LineRead read = ReadBoundedLine(input, line);
+    if (read == LineRead::kEnd) break;
     ++line_number;
+    if (read == LineRead::kTooLong) {
+      throw ScriptError(source_name + ":" + std::to_string(line_number), LineTooLongMessage());
+    }
     try {
       ExecuteLine(session, line);
+      if (!session.out) throw Error("cannot write the output");
     } catch (const ScriptError&) {
       throw;
     } catch (const Error& e) {
@@ -62,6 +96,9 @@ void RunStream(Session& session, std::istream& input, const std::string& source_
       throw ScriptError(source_name + ":" + std::to_string(line_number),
                         std::string("internal error: ") + e.what());
     }
+  }
+  if (input.bad()) {
+    throw ScriptError(source_name + ":" + std::to_string(line_number + 1), "cannot read the input");
   }
 }
 

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "core/errors.h"
+#include "core/text/quote_text.h"
 #include "shell/session.h"
 
 namespace ringtoss::shell {
@@ -17,10 +18,20 @@ namespace ringtoss::shell {
 class ScriptError : public Error {
  public:
   ScriptError(const std::string& where, const std::string& message)
-      : Error(where + ": error: " + message) {}
+      : Error(WithoutControlBytes(where + ": error: " + message)) {}
 };
 
 inline constexpr int kMaxSourceDepth = 16;
+// A command line longer than this is not a script line (a binary file, /dev/zero): an error
+// instead of reading on without end.
+inline constexpr std::size_t kMaxLineBytes = 1 << 16;
+
+enum class LineRead { kLine, kEnd, kTooLong };
+// Reads one line (without its '\n') of at most max_bytes, reading no further on a longer one.
+// Sets badbit and returns kEnd when the stream fails.
+LineRead ReadBoundedLine(std::istream& input, std::string& line, std::size_t max_bytes = kMaxLineBytes);
+// The error for a kTooLong line.
+std::string LineTooLongMessage();
 
 // Runs one command line. Throws ringtoss::Error (InputError, ...) on failure; the state is unchanged.
 void ExecuteLine(Session& session, std::string_view line);

@@ -1,6 +1,7 @@
 #include "shell/session.h"
 
 #include "core/errors.h"
+#include "core/text/file_write.h"
 
 namespace ringtoss::shell {
 
@@ -29,6 +30,14 @@ std::filesystem::path Session::ResolvePath(const std::string& path) const {
   const std::filesystem::path p(path);
   if (p.is_absolute() || base_dir.empty()) return p.lexically_normal();
   return (base_dir / p).lexically_normal();
+}
+
+void Session::WriteOutputFile(const std::string& file, std::string_view text, std::string_view what) const {
+  try {
+    WriteFileAtomically(ResolvePath(file), text, what);
+  } catch (const InputError& e) {
+    throw InputError(file, e.message());
+  }
 }
 
 }  // namespace ringtoss::shell

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "core/analysis/slip_analysis.h"
 #include "core/analysis/reach_map.h"
@@ -72,6 +73,9 @@ struct Session {
   // Rebuilds the world from the scene (time 0, robot at the scene's joint positions).
   void ResetWorld();
   std::filesystem::path ResolvePath(const std::string& path) const;
+  // Writes a file the user named (resolved as above) atomically: on failure the old file stays and
+  // InputError says why, located at `file` as typed.
+  void WriteOutputFile(const std::string& file, std::string_view text, std::string_view what) const;
 };
 
 }  // namespace ringtoss::shell

@@ -13,6 +13,9 @@ gtest_discover_tests(ringtoss_unit_tests DISCOVERY_TIMEOUT 60)
 # Cross-checks against KDL (a second kinematics library).
 add_subdirectory(kdl)
 
+# Process-level checks of the executable.
+add_subdirectory(cli)
+
 # Golden tests: tests/golden/NAME.rts with NAME.stdout, NAME.stderr, NAME.status beside it.
 add_subdirectory(golden)
 

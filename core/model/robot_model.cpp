@@ -25,6 +25,8 @@
 #include <utility>
 
 #include "core/errors.h"
+#include "core/text/quote_text.h"
+#include "core/text/file_read.h"
 
 namespace ringtoss {
 
@@ -702,22 +704,13 @@ RobotModel RobotModel::FromUrdfString(std::string_view urdf_xml, const std::stri
 }
 
 RobotModel RobotModel::FromUrdfFile(const std::filesystem::path& urdf_path) {
-  const std::string source = urdf_path.string();
-  std::error_code ec;
-  if (std::filesystem::is_directory(urdf_path, ec)) {
-    throw ModelError(source, std::string("cannot open URDF file: ") + std::strerror(EISDIR));
+  std::string text;
+  try {
+    text = ReadFileText(urdf_path, kMaxSceneFileBytes, "URDF file");
+  } catch (const InputError& e) {
+    throw ModelError(e.where(), e.message());
   }
-  errno = 0;
-  std::ifstream in(urdf_path, std::ios::binary);
-  if (!in) {
-    const int error = errno;
-    throw ModelError(source, std::string("cannot open URDF file: ") +
-                                 (error != 0 ? std::strerror(error) : "unknown error"));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ModelError(source, "cannot read URDF file");
-  return FromUrdfString(text.str(), source);
+  return FromUrdfString(text, urdf_path.string());
 }
 
 std::vector<std::string> RobotModel::position_names() const {
@@ -756,12 +749,12 @@ std::string NameList(const Items& items) {
 
 int RobotModel::GetLinkIndex(std::string_view name) const {
   if (const auto index = FindLink(name)) return *index;
-  throw InputError("unknown link '" + std::string(name) + "' (links: " + NameList(links_) + ")");
+  throw InputError("unknown link " + QuotedWord(name) + " (links: " + NameList(links_) + ")");
 }
 
 int RobotModel::GetJointIndex(std::string_view name) const {
   if (const auto index = FindJoint(name)) return *index;
-  throw InputError("unknown joint '" + std::string(name) + "' (joints: " + NameList(joints_) + ")");
+  throw InputError("unknown joint " + QuotedWord(name) + " (joints: " + NameList(joints_) + ")");
 }
 
 namespace {

@@ -18,6 +18,8 @@
 #include "core/physics/direct_contact_solver.h"
 #include "core/physics/ring_shape.h"
 #include "core/physics/robot_multibody.h"
+#include "core/text/number_text.h"
+#include "core/text/quote_text.h"
 
 namespace ringtoss {
 namespace {
@@ -154,7 +156,7 @@ SceneBody ParseSceneBody(const std::string& name) {
                                SceneBody::kGround}) {
     if (name == SceneBodyName(body)) return body;
   }
-  throw InputError("unknown body '" + name + "' (bodies: robot, ring, peg, platform, ground)");
+  throw InputError("unknown body " + QuotedWord(name) + " (bodies: robot, ring, peg, platform, ground)");
 }
 
 const char* ControlModeName(ControlMode mode) {
@@ -385,8 +387,9 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const RobotModel& robot, const Ei
 PhysicsWorld::~PhysicsWorld() = default;
 
 void PhysicsWorld::SetTimeStep(double time_step_s) {
-  if (!std::isfinite(time_step_s) || time_step_s <= 0 || time_step_s > 0.01) {
-    throw InputError("time step must be > 0 and <= 0.01 s, got " + Fmt(time_step_s));
+  if (!TimeStepInRange(time_step_s)) {
+    throw InputError("time step must be >= " + ShortestText(kMinTimeStep_s) + " and <= " +
+                     ShortestText(kMaxTimeStep_s) + " s, got " + ShortestText(time_step_s));
   }
   settings_.time_step_s = time_step_s;
   if (impl_) {

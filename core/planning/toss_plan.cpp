@@ -342,7 +342,10 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
   if (!(fv > 0.0 && fv <= 1.0) || !(fa > 0.0 && fa <= 1.0)) {
     throw InputError("move limit fractions must be in (0, 1]");
   }
-  if (!(options.time_step_s > 0.0)) throw InputError("time step must be > 0 s");
+  if (!TimeStepInRange(options.time_step_s)) {
+    throw InputError("time step must be >= " + ShortestText(kMinTimeStep_s) + " and <= " +
+                     ShortestText(kMaxTimeStep_s) + " s, got " + ShortestText(options.time_step_s));
+  }
   TossPlan plan;
   plan.options = options;
   plan.grasp = grasp;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/text/file_write.h"
 #include "core/text/number_text.h"
 
 namespace ringtoss::plot {
@@ -559,11 +560,7 @@ std::string RenderSvg(const Figure& figure) {
 }
 
 void WriteSvg(const std::filesystem::path& path, const Figure& figure) {
-  const std::string text = RenderSvg(figure);
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw InputError(path.string(), "cannot write the file");
+  WriteFileAtomically(path, RenderSvg(figure), "the plot");
 }
 
 }  // namespace ringtoss::plot

@@ -78,4 +78,14 @@ struct Scene {
   double time_step_s = 0.001;
 };
 
+// The time step's bounds (s), the same for scene files, `set timestep`, the world and the
+// planner. Below 10 µs a few seconds of simulation are millions of steps (a toss would run for
+// hours, and step counts left int: 1e-12 s made `run 1` ask for -727379968 steps); 10 ms is the
+// upper bound `set timestep` always had (the loader allowed 0.1 s, which no world accepted).
+inline constexpr double kMinTimeStep_s = 1e-5;
+inline constexpr double kMaxTimeStep_s = 0.01;
+inline bool TimeStepInRange(double time_step_s) {
+  return time_step_s >= kMinTimeStep_s && time_step_s <= kMaxTimeStep_s;  // false for NaN
+}
+
 }  // namespace ringtoss

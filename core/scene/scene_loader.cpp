@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/text/file_read.h"
 #include "core/math/pose.h"
 
 namespace ringtoss {
@@ -53,7 +54,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kMaxTimeStep_s = 0.1;
 // Initial positions this close outside a limit are clamped onto it: "120 deg" converts to a
 // value a few 1e-12 rad above the URDF's 2.09439510239.
 constexpr double kLimitTolerance = 1e-9;
@@ -610,8 +610,9 @@ LoadedScene SceneParser::Parse(std::string_view text) {
   if (auto e = top.Find("gravity")) scene.gravity_W = Vector3(*e);
   if (auto e = top.Find("time_step")) {
     scene.time_step_s = Number(*e);
-    if (!(scene.time_step_s > 0.0 && scene.time_step_s <= kMaxTimeStep_s)) {
-      Fail(e->line, e->path + " must be > 0 and <= " + Num(kMaxTimeStep_s) + " s, got " + e->value.Scalar());
+    if (!TimeStepInRange(scene.time_step_s)) {
+      Fail(e->line, e->path + " must be >= " + Num(kMinTimeStep_s) + " and <= " + Num(kMaxTimeStep_s) + " s, got " +
+                        e->value.Scalar());
     }
   }
   RobotModel robot = LoadRobot(robot_input, scene);
@@ -636,22 +637,13 @@ LoadedScene ParseScene(std::string_view yaml_text, const std::string& source_nam
 }
 
 LoadedScene LoadSceneFile(const fs::path& scene_path) {
-  const std::string source = scene_path.string();
-  std::error_code ec;
-  if (fs::is_directory(scene_path, ec)) {
-    throw SceneError(source, std::string("cannot open scene file: ") + std::strerror(EISDIR));
+  std::string text;
+  try {
+    text = ReadFileText(scene_path, kMaxSceneFileBytes, "scene file");
+  } catch (const InputError& e) {
+    throw SceneError(e.where(), e.message());
   }
-  errno = 0;
-  std::ifstream in(scene_path, std::ios::binary);
-  if (!in) {
-    const int error = errno;
-    throw SceneError(source, std::string("cannot open scene file: ") +
-                                 (error != 0 ? std::strerror(error) : "unknown error"));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError(source, "cannot read scene file");
-  return ParseScene(text.str(), source, scene_path.parent_path());
+  return ParseScene(text, scene_path.string(), scene_path.parent_path());
 }
 
 }  // namespace ringtoss

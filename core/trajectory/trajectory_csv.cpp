@@ -17,10 +17,14 @@
 #include <optional>
 #include <sstream>
 #include <system_error>
+#include <unordered_map>
 #include <vector>
 
 #include "core/errors.h"
+#include "core/text/file_read.h"
+#include "core/text/file_write.h"
 #include "core/text/number_text.h"
+#include "core/text/quote_text.h"
 
 namespace ringtoss {
 
@@ -151,21 +155,15 @@ class CsvParser {
 
  private:
   [[noreturn]] void Fail(const std::string& message) const {
-    throw InputError(source_ + ":" + std::to_string(line_), message);
+    throw InputError(source_ + ":" + std::to_string(line_), WithoutControlBytes(message));
   }
   [[noreturn]] void FailAt(std::size_t column, const std::string& name, const std::string& message) const {
-    Fail("column " + std::to_string(column + 1) + " (" + name + "): " + message);
+    Fail("column " + std::to_string(column + 1) + " (" + ShortWord(name) + "): " + message);
   }
 
   void ParseHeader(std::string_view line) {
     const std::vector<std::string> cells = SplitCells(line);
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      const std::string& cell = cells[c];
-      if (cell.empty()) Fail("column " + std::to_string(c + 1) + " of the header is empty");
-      for (std::size_t other = 0; other < c; ++other) {
-        if (cells[other] == cell) FailAt(c, cell, "duplicate column (also column " + std::to_string(other + 1) + ")");
-      }
-    }
+    if (cells[0].empty()) Fail("column 1 of the header is empty");
     if (cells[0] != "time_s") {
       const auto time = std::find(cells.begin(), cells.end(), "time_s");
       const std::string where = time == cells.end()
@@ -173,8 +171,15 @@ class CsvParser {
                                     : "time_s is column " + std::to_string(time - cells.begin() + 1);
       FailAt(0, cells[0], "the first column must be time_s (" + where + ")");
     }
+    // One pass in column order, so the first bad column fails at once (a header of 100k unknown
+    // columns used to take 42 s in a quadratic duplicate check before the first was named).
+    std::unordered_map<std::string_view, std::size_t> seen;
     for (std::size_t c = 0; c < cells.size(); ++c) {
       const std::string& cell = cells[c];
+      if (cell.empty()) Fail("column " + std::to_string(c + 1) + " of the header is empty");
+      if (const auto [at, fresh] = seen.emplace(cell, c); !fresh) {
+        FailAt(c, cell, "duplicate column (also column " + std::to_string(at->second + 1) + ")");
+      }
       Column column;
       column.name = cell;
       if (cell == "time_s") {
@@ -188,11 +193,11 @@ class CsvParser {
         const std::string joint_name = cell.substr(0, cell.size() - 4);
         const std::optional<int> index = robot_.FindJoint(joint_name);
         if (!index) {
-          FailAt(c, cell, joint_name + " is not a joint of " + robot_.name() + " (movable joints: " +
+          FailAt(c, cell, ShortWord(joint_name) + " is not a joint of " + robot_.name() + " (movable joints: " +
                               MovableJointList(robot_) + ")");
         }
         if (robot_.joints()[*index].q_index < 0) {
-          FailAt(c, cell, joint_name + " is a fixed joint (movable joints of " + robot_.name() + ": " +
+          FailAt(c, cell, ShortWord(joint_name) + " is a fixed joint (movable joints of " + robot_.name() + ": " +
                               MovableJointList(robot_) + ")");
         }
         auto joint = std::find_if(joints_.begin(), joints_.end(),
@@ -250,17 +255,17 @@ class CsvParser {
     if (unsigned_text[0] == '+' || unsigned_text[0] == '-') unsigned_text.erase(0, 1);
     if (unsigned_text == "nan" || unsigned_text == "inf" || unsigned_text == "infinity" ||
         unsigned_text.starts_with("nan(")) {
-      FailAt(c, name, "must be a finite number, got " + cell);
+      FailAt(c, name, "must be a finite number, got " + ShortWord(cell));
     }
-    if (!IsDecimal(cell)) FailAt(c, name, "expected a number, got \"" + cell + "\"");
+    if (!IsDecimal(cell)) FailAt(c, name, "expected a number, got \"" + ShortWord(cell) + "\"");
     const char* begin = cell.data() + (cell[0] == '+' ? 1 : 0);
     double value = 0.0;
     const auto result = std::from_chars(begin, cell.data() + cell.size(), value);
     if (result.ec == std::errc::result_out_of_range) {
-      FailAt(c, name, "must be a finite number within the range of a double, got " + cell);
+      FailAt(c, name, "must be a finite number within the range of a double, got " + ShortWord(cell));
     }
     if (result.ec != std::errc() || result.ptr != cell.data() + cell.size() || !std::isfinite(value)) {
-      FailAt(c, name, "must be a finite number, got " + cell);
+      FailAt(c, name, "must be a finite number, got " + ShortWord(cell));
     }
     return value;
   }
@@ -271,12 +276,12 @@ class CsvParser {
     if (q >= limits.lower - kLimitTolerance && q <= limits.upper + kLimitTolerance) return;
     const auto fixed6 = [](double v) { return FixedText(v, 6); };
     if (model_joint.type == JointType::kPrismatic) {
-      FailAt(c, columns_[c].name, cell + " m is outside " + joint.name + "'s limits [" + fixed6(limits.lower) + ", " +
+      FailAt(c, columns_[c].name, ShortWord(cell) + " m is outside " + joint.name + "'s limits [" + fixed6(limits.lower) + ", " +
                                       fixed6(limits.upper) + "] m");
     }
     // Degrees beside radians: users often think in degrees.
     FailAt(c, columns_[c].name,
-           cell + " rad (" + FixedText(q * kDegPerRad, 2) + " deg) is outside " + joint.name + "'s limits [" +
+           ShortWord(cell) + " rad (" + FixedText(q * kDegPerRad, 2) + " deg) is outside " + joint.name + "'s limits [" +
                fixed6(limits.lower) + ", " + fixed6(limits.upper) + "] rad (" + FixedText(limits.lower * kDegPerRad, 2) +
                " to " + FixedText(limits.upper * kDegPerRad, 2) + " deg)");
   }
@@ -300,13 +305,13 @@ class CsvParser {
         case ColumnKind::kTime:
           knot.t_s = Number(c, cell);
           if (previous && !(knot.t_s > previous->t_s)) {
-            FailAt(c, column.name, cell + " is not after the previous row's " + ShortestText(previous->t_s) + " (line " +
+            FailAt(c, column.name, ShortWord(cell) + " is not after the previous row's " + ShortestText(previous->t_s) + " (line " +
                                        std::to_string(previous_line) + "); times must strictly increase");
           }
           break;
         case ColumnKind::kPhase:
           if (!IsValidPhaseLabel(cell)) {
-            FailAt(c, column.name, "\"" + cell + "\" may hold only letters, digits, '_', '-' and '.'");
+            FailAt(c, column.name, "\"" + ShortWord(cell) + "\" may hold only letters, digits, '_', '-' and '.'");
           }
           knot.phase = cell;
           break;
@@ -320,7 +325,7 @@ class CsvParser {
           if (!cell.empty()) {
             knot.gripper_width_m = Number(c, cell);
             if (knot.gripper_width_m < 0.0) {
-              FailAt(c, column.name, "must be >= 0 m (or empty: no command), got " + cell);
+              FailAt(c, column.name, "must be >= 0 m (or empty: no command), got " + ShortWord(cell));
             }
           }
           break;
@@ -371,11 +376,7 @@ std::vector<SampleTime> SampleTimes(const JointTrajectory& trajectory, double sa
 }
 
 void WriteFile(const fs::path& path, const std::string& text, const char* what) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(path.string(), std::string("cannot write ") + what + ": " + std::strerror(errno));
-  out << text;
-  out.close();
-  if (!out) throw InputError(path.string(), std::string("cannot write ") + what + ": " + std::strerror(errno));
+  WriteFileAtomically(path, text, what);
 }
 
 std::string JsonString(const std::string& text) {
@@ -421,12 +422,8 @@ JointTrajectory ParseTrajectoryCsv(std::string_view csv_text, const std::string&
 }
 
 JointTrajectory ReadTrajectoryCsv(const fs::path& csv_path, const RobotModel& robot) {
-  std::ifstream in(csv_path, std::ios::binary);
-  if (!in) throw InputError(csv_path.string(), std::string("cannot open trajectory file: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(csv_path.string(), "cannot read trajectory file");
-  return ParseTrajectoryCsv(text.str(), csv_path.string(), robot);
+  const std::string text = ReadFileText(csv_path, kMaxTrajectoryFileBytes, "trajectory file");
+  return ParseTrajectoryCsv(text, csv_path.string(), robot);
 }
 
 std::string FormatTrajectoryCsv(const JointTrajectory& trajectory, const std::string& scene_name,

@@ -30,6 +30,40 @@ ShellRun RunShell(std::vector<std::string> args, const std::string& input = "", 
   return {status, out.str(), err.str()};
 }
 
+// A stream buffer that takes nothing, as stdout on a full disk.
+class FullBuffer : public std::streambuf {
+ protected:
+  int_type overflow(int_type) override { return traits_type::eof(); }
+  std::streamsize xsputn(const char*, std::streamsize) override { return 0; }
+};
+
+TEST(CliTest, OutputThatCannotBeWrittenIsAnError) {
+  FullBuffer full;
+  std::ostream out(&full);
+  std::istringstream in;
+  std::ostringstream err;
+  const char* argv[] = {"ringtoss", "-c", "echo hello"};
+  EXPECT_EQ(RunMain(3, argv, false, in, out, err), 1);
+  EXPECT_EQ(err.str(), "ringtoss: error: cannot write standard output\n");
+  // A script stops at the first line whose output is lost.
+  std::ostream out2(&full);
+  std::istringstream script("echo one\necho two\n");
+  std::ostringstream err2;
+  const char* argv2[] = {"ringtoss"};
+  EXPECT_EQ(RunMain(1, argv2, false, script, out2, err2), 1);
+  EXPECT_EQ(err2.str(), "<stdin>:1: error: cannot write the output\nringtoss: error: cannot write standard output\n");
+}
+
+// A line without end (stdin from /dev/zero, a binary file) is an error, not gigabytes of memory.
+TEST(CliTest, AnEndlessLineIsAnError) {
+  const ShellRun run = RunShell({}, std::string(200'000, 'a'));
+  EXPECT_EQ(run.status, 1);
+  EXPECT_EQ(run.err, "<stdin>:1: error: line longer than 65536 bytes (not a script?)\n");
+  const ShellRun prompt = RunShell({"--interactive"}, "echo a\n" + std::string(200'000, 'b') + "\necho never\n");
+  EXPECT_EQ(prompt.status, 0);
+  EXPECT_EQ(prompt.err, "error: line longer than 65536 bytes (not a script?); stopped reading\n");
+}
+
 TEST(CliTest, VersionAndHelp) {
   EXPECT_EQ(RunShell({"--version"}).out, std::string("ringtoss ") + RINGTOSS_VERSION + "\n");
   const ShellRun help = RunShell({"--help"});

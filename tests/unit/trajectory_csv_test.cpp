@@ -303,6 +303,37 @@ TEST_F(TrajectoryCsvTest, ReaderOrdersJointsAsTheHeaderDoes) {
 
 // --- Reader: errors ------------------------------------------------------------------------------
 
+// Columns are checked in order, each once: the first unknown one is named even when a duplicate
+// follows far later (a quadratic duplicate check ran first, 42 s for 100k columns, and named the
+// duplicate).
+TEST_F(TrajectoryCsvTest, ReaderRejectsTheFirstBadColumnAtOnce) {
+  std::string header = "time_s,iiwa_joint_1_pos,bogus_0";
+  for (int i = 1; i < 100'000; ++i) header += ",bogus_" + std::to_string(i);
+  header += ",iiwa_joint_1_pos\n";
+  ExpectError(header, 1, {"column 3 (bogus_0)", "unknown column"});
+}
+
+// Text from the file reaches the message without terminal escapes and at most ~80 bytes of it.
+TEST_F(TrajectoryCsvTest, ReaderErrorsQuoteFileTextSafely) {
+  ExpectError("time_s,\033]0;PWNED\007\n", 1, {"column 2 (?]0;PWNED?)", "unknown column"});
+  const std::string huge(10'000'000, 'x');
+  const fs::path path = Write("huge.csv", "time_s,iiwa_joint_1_pos," + huge + "\n");
+  try {
+    ReadTrajectoryCsv(path, Robot());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 400u);
+    EXPECT_NE(std::string(e.what()).find("(10000000 bytes)"), std::string::npos) << e.what();
+  }
+  try {
+    ReadTrajectoryCsv(Write("cell.csv", "time_s,iiwa_joint_1_pos\n0,\033[2J" + huge + "\n"), Robot());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 400u);
+    EXPECT_EQ(std::string(e.what()).find('\033'), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(TrajectoryCsvTest, ReaderErrorsNameFileLineAndColumn) {
   const std::string j1 = "time_s,iiwa_joint_1_pos\n";
   // Empty or comments only: no line to point at.

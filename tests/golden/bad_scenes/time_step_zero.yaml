@@ -1,4 +1,4 @@
-# expect: time_step must be > 0 and <= 0.1 s, got 0
+# expect: time_step must be >= 1e-05 and <= 0.01 s, got 0
 # One mistake: a zero time step.
 robot:
   urdf: ../../../scenes/models/iiwa14_wsg50.urdf

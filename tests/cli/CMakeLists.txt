@@ -1,0 +1,7 @@
+# Process-level checks of the executable (tests/cli/cli_checks.sh): a full stdout, stdin from
+# /dev/zero, Ctrl-C during a run.
+foreach(check stdout_full stdin_dev_zero interrupt_run)
+  add_test(NAME cli/${check}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_checks.sh $<TARGET_FILE:ringtoss> ${PROJECT_SOURCE_DIR} ${check})
+  set_tests_properties(cli/${check} PROPERTIES TIMEOUT 60)
+endforeach()
