@@ -271,8 +271,8 @@ void LaunchCommand(CommandContext& c) {
       << "peg_top_m: " << FixedList(PegTopCentre(scene.peg)) << "\n"
       << "predicted_crossing: " << CrossingText(report.predicted_crossing) << "\n"
       << "crossing: " << CrossingText(report.crossing) << "\n"
-      << "predicted_landing_error_m: " << Fixed(report.predicted_landing_error_m) << "\n"
-      << "landing_error_m: " << Fixed(report.landing_error_m) << "\n"
+      << "predicted_landing_error_m: " << FixedOrNone(report.predicted_landing_error_m) << "\n"
+      << "landing_error_m: " << FixedOrNone(report.landing_error_m) << "\n"
       << "rest: " << (report.rested ? "yes" : "no (timeout)") << " at t_s " << Fixed(report.end_time_s) << "\n"
       << "final.pose: " << PoseText(report.final_state.X_WRing) << "\n"
       << "over_peg: " << (report.over_peg.over_peg ? "yes" : "no") << " (" << report.over_peg.reason << ")\n";

@@ -83,7 +83,7 @@ void PrintPlan(std::ostream& out, const TossPlan& p, const RobotModel& robot, Ga
   } else {
     out << "predicted_landing_m: none (never descends through the " << GoalName(game) << " height)\n";
   }
-  out << "planned_landing_error_m: " << Fixed(p.predicted.landing_error_m) << "\n"
+  out << "planned_landing_error_m: " << FixedOrNone(p.predicted.landing_error_m) << "\n"
       << "end_time_s: " << Fixed(p.end_time_s) << "\n"
       << "limits: "
       << (p.limit_violation ? "broken: " + DescribeLimitViolation(*p.limit_violation, robot) : std::string("within"))
@@ -121,7 +121,7 @@ std::vector<ReportEntry> ReportEntries(const TossPlan& p, const ExecutionReport&
   const bool peg_game = r.game == Game::kPegIntoRing;
   const std::string miss = MissReason(p, r);
   std::vector<ReportEntry> e;
-  auto num = [&](const std::string& k, double v) { e.push_back({k, Fixed(v), JsonNumber(v)}); };
+  auto num = [&](const std::string& k, double v) { e.push_back({k, FixedOrNone(v), JsonNumber(v)}); };
   auto vec = [&](const std::string& k, const Eigen::Vector3d& v) { e.push_back({k, FixedList(v), JsonList(v)}); };
   auto yes = [&](const std::string& k, bool b) { e.push_back({k, b ? "yes" : "no", b ? "true" : "false"}); };
   auto str = [&](const std::string& k, const std::string& s) { e.push_back({k, s, JsonString(s)}); };
@@ -312,9 +312,9 @@ void LaunchPlannedCommand(CommandContext& c) {
       << "launch.w0_radps: " << FixedList(start.w_WRing) << "\n"
       << "predicted_crossing: " << crossing(r.predicted_crossing) << "\n"
       << "crossing: " << crossing(r.crossing) << "\n"
-      << "planned_landing_error_m: " << Fixed(plan.predicted.landing_error_m) << "\n"
-      << "predicted_landing_error_m: " << Fixed(r.predicted_landing_error_m) << "\n"
-      << "landing_error_m: " << Fixed(r.landing_error_m) << "\n"
+      << "planned_landing_error_m: " << FixedOrNone(plan.predicted.landing_error_m) << "\n"
+      << "predicted_landing_error_m: " << FixedOrNone(r.predicted_landing_error_m) << "\n"
+      << "landing_error_m: " << FixedOrNone(r.landing_error_m) << "\n"
       << "rest: " << (r.rested ? "yes" : "no (timeout)") << "\n"
       << "final.pose: " << PoseText(r.final_state.X_WRing) << "\n"
       << "over_peg: " << (r.over_peg.over_peg ? "yes" : "no") << " (" << r.over_peg.reason << ")\n";

@@ -10,6 +10,7 @@
 
 #include "core/analysis/slip_analysis.h"
 #include "core/errors.h"
+#include "core/text/number_text.h"
 #include "core/text/quote_text.h"
 #include "shell/commands.h"
 #include "shell/current_plan.h"
@@ -46,9 +47,15 @@ std::string OnsetText(const SlipAnalysis& a) {
   return out.str();
 }
 
+// A ratio demand / capacity; a demand on zero capacity is infinite and prints as `unbounded`.
+std::string RatioText(double ratio) {
+  if (std::isinf(ratio)) return ratio > 0 ? "unbounded" : "-unbounded";
+  return FixedOrNone(ratio);
+}
+
 std::string Summary(const SlipAnalysis& a) {
   std::ostringstream out;
-  out << "min_margin " << Fixed(a.min_margin) << " onset " << OnsetText(a);
+  out << "min_margin " << RatioText(a.min_margin) << " onset " << OnsetText(a);
   return out.str();
 }
 
@@ -105,9 +112,11 @@ void AnalyzeSlipCommand(CommandContext& c) {
   Session& session = c.session;
   const TossPlan& plan = RequireCurrentPlan(session);
   double every_s = 0.01;
+  const bool table = c.args.flag("--table");
+  if (c.args.has("--every") && !table) throw InputError("--every S sets the rows of --table; give --table too");
   if (c.args.has("--every")) {
     every_s = c.args.number("--every");
-    if (!(every_s > 0.0) || every_s > 3600.0) throw InputError("--every must be > 0 and <= 3600 s, got " + Fixed(every_s));
+    if (!(every_s > 0.0) || every_s > 3600.0) throw InputError("--every must be > 0 and <= 3600 s, got " + ShortestText(every_s));
   }
   const SceneState& state = session.RequireScene();
   // Everything that can fail on input before anything changes.
@@ -134,9 +143,9 @@ void AnalyzeSlipCommand(CommandContext& c) {
       << "slip.capacity: sliding_N " << Fixed(analysis.capacity.sliding_N) << " torsion_Nm "
       << Fixed(analysis.capacity.torsion_Nm) << " tilt_Nm " << Fixed(analysis.capacity.tilt_Nm) << " squeeze_N "
       << Fixed(analysis.capacity.squeeze_N) << "\n"
-      << "slip.min_margin: " << Fixed(analysis.min_margin) << " t_s " << Fixed(worst.t_s) << " phase " << worst.phase
+      << "slip.min_margin: " << RatioText(analysis.min_margin) << " t_s " << Fixed(worst.t_s) << " phase " << worst.phase
       << "\n"
-      << "slip.critical: " << SlipComponentName(worst.critical) << " ratio " << Fixed(worst_ratio) << "\n"
+      << "slip.critical: " << SlipComponentName(worst.critical) << " ratio " << RatioText(worst_ratio) << "\n"
       << "slip.predicted_onset: " << OnsetText(analysis) << "\n";
   if (run) {
     const GraspSlipSample* at_onset = analysis.onset_time_s ? SimSlipAt(run, *analysis.onset_time_s) : nullptr;
@@ -176,6 +185,8 @@ void AnalyzeSlipCommand(CommandContext& c) {
       << "threshold.no_torsion: " << ThresholdsText(bare_thresholds) << "\n"
       << "answer: " << Answer(bare, bare_thresholds, contact) << "\n";
 
+  session.slip = analysis;
+  if (!table) return;
   // The table: a row every --every seconds (on the sample grid).
   const long long stride = std::max(1LL, std::llround(every_s / analysis.sample_period_s));
   out << "table: t_s phase Fx_N Fy_N Fz_N Mx_Nm My_Nm Mz_Nm sliding torsion tilt squeeze combined margin critical"
@@ -185,15 +196,15 @@ void AnalyzeSlipCommand(CommandContext& c) {
     if (k % stride != 0 && k != n - 1) continue;
     const SlipSample& s = analysis.samples[k];
     out << Fixed(s.t_s, 3) << " " << s.phase << " " << FixedList(s.force_C_N, 6) << " " << FixedList(s.moment_C_Nm, 9)
-        << " " << Fixed(s.sliding) << " " << Fixed(s.torsion) << " " << Fixed(s.tilt) << " " << Fixed(s.squeeze) << " "
-        << Fixed(s.combined) << " " << Fixed(s.margin) << " " << SlipComponentName(s.critical);
+        << " " << RatioText(s.sliding) << " " << RatioText(s.torsion) << " " << RatioText(s.tilt) << " "
+        << RatioText(s.squeeze) << " " << RatioText(s.combined) << " " << RatioText(s.margin) << " "
+        << SlipComponentName(s.critical);
     if (run) {
       const GraspSlipSample* sim = SimSlipAt(run, s.t_s);
-      out << " " << (sim ? Fixed(sim->slip_m) : "nan") << " " << (sim ? Fixed(sim->slip_rotation_rad) : "nan");
+      out << " " << (sim ? Fixed(sim->slip_m) : "none") << " " << (sim ? Fixed(sim->slip_rotation_rad) : "none");
     }
     out << "\n";
   }
-  session.slip = std::move(analysis);
 }
 
 void ExportSlipCommand(CommandContext& c) {
@@ -231,6 +242,7 @@ void ExportSlipCommand(CommandContext& c) {
 void RegisterSlipCommands(CommandTable& table) {
   table.Add({.name = "analyze slip",
              .options = {{.name = "--execute", .takes_value = false},
+                         {.name = "--table", .takes_value = false},
                          {.name = "--every", .kind = ArgKind::kNumber, .value_name = "S"}},
              .summary = "the grasp's slip margin along the plan, the predicted slip onset, and what fixes it",
              .help =
@@ -248,7 +260,8 @@ void RegisterSlipCommands(CommandTable& table) {
                  "what_if: the same without torsional friction (spinning 0, the study's grasp), with one\n"
                  "change each (the acceleration scale runs the same path slower: a grasp what-if, not a\n"
                  "throw that reaches the peg); threshold: the value of each at which the smallest margin\n"
-                 "reaches 0 (none: no value does). Then a table, a row every --every S (default 0.01 s).\n"
+                 "reaches 0 (none: no value does). A ratio on zero capacity prints as unbounded (its margin\n"
+                 "-unbounded). --table adds the samples, a row every --every S (default 0.01 s).\n"
                  "Note: execute rebuilds the world, which keeps set friction but not set gripper force.",
              .handler = AnalyzeSlipCommand});
   table.Add({.name = "export slip",

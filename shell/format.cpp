@@ -20,6 +20,10 @@ std::string Fixed(double value, int decimals) {
   return text;
 }
 
+std::string FixedOrNone(double value, int decimals, const std::string& none) {
+  return std::isfinite(value) ? Fixed(value, decimals) : none;
+}
+
 std::string FixedList(const Eigen::VectorXd& values, int decimals) {
   std::string text;
   for (Eigen::Index i = 0; i < values.size(); ++i) {

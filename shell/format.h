@@ -13,6 +13,10 @@ inline constexpr int kDecimals = 6;
 // Fixed notation; "-0.000000" prints as "0.000000"; nan/inf print as "nan", "inf", "-inf".
 std::string Fixed(double value, int decimals = kDecimals);
 
+// Fixed() of a result that may not exist (NaN: no landing, no crossing), else `none`: a result
+// is never printed as nan or inf.
+std::string FixedOrNone(double value, int decimals = kDecimals, const std::string& none = "none");
+
 // Space-separated Fixed() of each entry.
 std::string FixedList(const Eigen::VectorXd& values, int decimals = kDecimals);
 std::string FixedList(const Eigen::Vector3d& values, int decimals = kDecimals);

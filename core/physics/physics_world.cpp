@@ -18,6 +18,7 @@
 #include "core/physics/direct_contact_solver.h"
 #include "core/physics/ring_shape.h"
 #include "core/physics/robot_multibody.h"
+#include "core/scene/scene_state.h"
 #include "core/text/number_text.h"
 #include "core/text/quote_text.h"
 
@@ -26,8 +27,13 @@ namespace {
 
 // Sanity bounds: beyond these the simulation has blown up.
 constexpr double kMaxSpeed_mps = 100.0;
-constexpr double kMaxDistance_m = 1000.0;
+constexpr double kMaxDistance_m = kMaxSceneDistance_m;
+constexpr double kMaxAngularSpeed_radps = 1000.0;
 constexpr double kMaxJointSpeed = 50.0;  // rad/s or m/s; Bullet clamps at 100
+// A trajectory's reference acceleration beyond this cannot be tracked by any joint (rad/s², m/s²).
+constexpr double kMaxJointAcceleration = 1e5;
+// A trajectory longer than this many steps is not followed (the checks above sample every step).
+constexpr long long kMaxTrajectorySteps = 10'000'000;
 // A contact counts as touching within this distance (m).
 constexpr double kTouchDistance_m = 1e-4;
 // Ground: a plane bounded, for the broadphase, by a large slab (see GroundPlaneShape).
@@ -58,8 +64,23 @@ std::string Fmt(double value) {
   return out.str();
 }
 
-void CheckFinite(const Eigen::Isometry3d& X, const char* what) {
-  if (!X.matrix().allFinite()) throw InputError(std::string(what) + " pose must be finite");
+// A pose set from outside: finite and within the bounds at which stepping would stop as absurd,
+// so a bad value is refused before anything changes.
+void CheckFinite(const Eigen::Isometry3d& X, const char* what) { CheckPoseFinite(X, what); }
+
+void CheckVelocity(const Eigen::Vector3d& v_W, const Eigen::Vector3d& w_W, const char* what) {
+  if (!v_W.allFinite() || !w_W.allFinite()) throw InputError(std::string(what) + " velocity must be finite");
+  // The components first: the norm of 1e300s overflows.
+  if (v_W.cwiseAbs().maxCoeff() > kMaxSpeed_mps || v_W.norm() > kMaxSpeed_mps) {
+    throw InputError(std::string(what) + " velocity (" + ShortestText(v_W.x()) + ", " + ShortestText(v_W.y()) + ", " +
+                     ShortestText(v_W.z()) + ") m/s is faster than the simulation's " + ShortestText(kMaxSpeed_mps) +
+                     " m/s");
+  }
+  if (w_W.cwiseAbs().maxCoeff() > kMaxAngularSpeed_radps || w_W.norm() > kMaxAngularSpeed_radps) {
+    throw InputError(std::string(what) + " angular velocity (" + ShortestText(w_W.x()) + ", " + ShortestText(w_W.y()) +
+                     ", " + ShortestText(w_W.z()) + ") rad/s is faster than the simulation's " +
+                     ShortestText(kMaxAngularSpeed_radps) + " rad/s");
+  }
 }
 
 // Which of the robot's joints are the gripper's fingers: its two prismatic joints.
@@ -455,6 +476,35 @@ void PhysicsWorld::FollowTrajectory(JointTrajectory trajectory) {
                        " s is outside [" + Fmt(gripper_min_width_m()) + ", " + Fmt(gripper_max_width_m()) + "] m");
     }
   }
+  // Every reference the controller will sample (at this world's steps from now, and at the knots)
+  // must be one the simulation can follow: knots 1e-300 s apart or velocities of 1e300 would be
+  // accepted and then fail every later step.
+  const double h = settings_.time_step_s;
+  const double steps = std::ceil(trajectory.duration_s() / h);
+  if (!(steps <= static_cast<double>(kMaxTrajectorySteps))) {
+    throw InputError("the trajectory lasts " + ShortestText(trajectory.duration_s()) + " s: more than " +
+                     std::to_string(kMaxTrajectorySteps) + " steps of " + ShortestText(h) + " s");
+  }
+  auto check_reference = [&](double t_s) {
+    const JointSample sample = trajectory.Sample(t_s);
+    for (int j = 0; j < trajectory.num_joints(); ++j) {
+      const double qd = sample.qd(j), qdd = sample.qdd(j);
+      const std::string& name = trajectory.joint_names()[static_cast<std::size_t>(j)];
+      if (!std::isfinite(sample.q(j)) || !std::isfinite(qd) || !std::isfinite(qdd)) {
+        throw InputError("the trajectory's reference for " + name + " is not finite at t = " + ShortestText(t_s) + " s");
+      }
+      if (std::abs(qd) > kMaxJointSpeed) {
+        throw InputError("the trajectory asks " + name + " for a speed of " + ShortestText(std::abs(qd)) +
+                         " at t = " + ShortestText(t_s) + " s, beyond the simulation's " + ShortestText(kMaxJointSpeed));
+      }
+      if (std::abs(qdd) > kMaxJointAcceleration) {
+        throw InputError("the trajectory asks " + name + " for an acceleration of " + ShortestText(std::abs(qdd)) +
+                         " at t = " + ShortestText(t_s) + " s, beyond " + ShortestText(kMaxJointAcceleration));
+      }
+    }
+  };
+  for (const TrajectoryKnot& knot : trajectory.knots()) check_reference(knot.t_s);
+  for (double k = 0; k <= steps; ++k) check_reference(trajectory.start_time_s() + k * h);
   // Trajectory time start_time_s() is now.
   impl_->trajectory_start_s = time_s_ - trajectory.start_time_s();
   impl_->trajectory = std::move(trajectory);
@@ -581,7 +631,7 @@ RingState PhysicsWorld::ring_state() const {
 
 void PhysicsWorld::SetRingState(const RingState& state) {
   CheckFinite(state.X_WRing, "ring");
-  if (!state.v_WRing.allFinite() || !state.w_WRing.allFinite()) throw InputError("ring velocity must be finite");
+  CheckVelocity(state.v_WRing, state.w_WRing, "ring");
   if (impl_->thrown != SceneBody::kRing && (!state.v_WRing.isZero(0.0) || !state.w_WRing.isZero(0.0))) {
     throw InputError("the ring is static in game peg_into_ring: it cannot be given a velocity");
   }
@@ -632,7 +682,7 @@ void PhysicsWorld::SetThrownState(const BodyState& state) {
     return;
   }
   CheckFinite(state.X_WB, "peg");
-  if (!state.v_WB.allFinite() || !state.w_WB.allFinite()) throw InputError("peg velocity must be finite");
+  CheckVelocity(state.v_WB, state.w_WB, "peg");
   btRigidBody& peg = *impl_->peg;
   peg.setWorldTransform(ToBt(state.X_WB));
   peg.setInterpolationWorldTransform(peg.getWorldTransform());
@@ -848,10 +898,15 @@ void PhysicsWorld::Step(int steps) {
                 Fmt(qd_after(worst)) + " exceeds " + Fmt(kMaxJointSpeed);
     } else if (!thrown_after.X_WB.matrix().allFinite() || !thrown_after.v_WB.allFinite() ||
                !thrown_after.w_WB.allFinite() || thrown_after.v_WB.norm() > kMaxSpeed_mps ||
+               thrown_after.w_WB.norm() > kMaxAngularSpeed_radps ||
                thrown_after.X_WB.translation().norm() > kMaxDistance_m) {
       failure = std::string(SceneBodyName(s.thrown)) + " speed " + Fmt(thrown_after.v_WB.norm()) + " m/s at " +
-                Fmt(thrown_after.X_WB.translation().norm()) + " m from the origin is absurd (limits " +
-                Fmt(kMaxSpeed_mps) + " m/s, " + Fmt(kMaxDistance_m) + " m)";
+                Fmt(thrown_after.X_WB.translation().norm()) + " m from the origin";
+      if (thrown_after.w_WB.norm() > kMaxAngularSpeed_radps) {
+        failure += " spinning at " + Fmt(thrown_after.w_WB.norm()) + " rad/s";
+      }
+      failure += " is absurd (limits " + Fmt(kMaxSpeed_mps) + " m/s, " + Fmt(kMaxDistance_m) + " m, " +
+                 Fmt(kMaxAngularSpeed_radps) + " rad/s)";
     }
     if (!failure.empty()) {
       s.robot->SetState(q, qd);

@@ -84,6 +84,9 @@ struct Scene {
 // upper bound `set timestep` always had (the loader allowed 0.1 s, which no world accepted).
 inline constexpr double kMinTimeStep_s = 1e-5;
 inline constexpr double kMaxTimeStep_s = 0.01;
+// Farther than this from the origin, a body is out of the simulated world (the world stops a step
+// that takes the thrown body there as a blow-up; poses set from outside are refused).
+inline constexpr double kMaxSceneDistance_m = 1000.0;
 inline bool TimeStepInRange(double time_step_s) {
   return time_step_s >= kMinTimeStep_s && time_step_s <= kMaxTimeStep_s;  // false for NaN
 }

@@ -7,17 +7,25 @@
 
 #include "core/errors.h"
 #include "core/math/pose.h"
+#include "core/text/number_text.h"
 
 namespace ringtoss {
 namespace {
 
 constexpr double kLimitTolerance = 1e-12;
 
+}  // namespace
+
 void CheckPoseFinite(const Eigen::Isometry3d& X, const char* what) {
   if (!IsFinite(X)) throw InputError(std::string(what) + " pose must be finite");
+  const Eigen::Vector3d p = X.translation();
+  // The components first: the norm of 1e300s overflows.
+  if (p.cwiseAbs().maxCoeff() > kMaxSceneDistance_m || p.norm() > kMaxSceneDistance_m) {
+    throw InputError(std::string(what) + " position (" + ShortestText(p.x()) + ", " + ShortestText(p.y()) + ", " +
+                     ShortestText(p.z()) + ") m is farther than " + ShortestText(kMaxSceneDistance_m) +
+                     " m from the origin, outside the simulated world");
+  }
 }
-
-}  // namespace
 
 void CheckPositionLimits(const RobotModel& robot, const Eigen::VectorXd& q) {
   if (q.size() != robot.num_positions()) {

@@ -49,5 +49,7 @@ Eigen::VectorXd InitialPositions(const Scene& scene, const RobotModel& robot);
 
 // Throws LimitError when q(i) lies outside joint i's position limits (tolerance 1e-12).
 void CheckPositionLimits(const RobotModel& robot, const Eigen::VectorXd& q);
+// Throws InputError unless the pose is finite and within kMaxSceneDistance_m of the origin.
+void CheckPoseFinite(const Eigen::Isometry3d& X, const char* what);
 
 }  // namespace ringtoss

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "shell/cli.h"
@@ -131,6 +135,38 @@ TEST(SessionTest, FailedCommandsLeaveTheStateUnchanged) {
   }
   ExecuteLine(session, "set joint iiwa_joint_2 90 deg");
   EXPECT_NEAR(session.scene->q()(1), M_PI / 2, 1e-15);
+}
+
+// Refused inputs to the running world change nothing, so stepping goes on: a launch from 1e300 m
+// left the ring at 'overflow', and a followed CSV with knots 1e-300 s apart or velocities of 1e300
+// was accepted and failed every later step until a reset.
+TEST(SessionTest, RefusedWorldInputsLeaveTheWorldSteppable) {
+  const CommandTable table = BuildCommandTable();
+  std::ostringstream out;
+  Session session(table, out);
+  ExecuteLine(session, "load " + kScene);
+  ExecuteLine(session, "step 10");
+  const RingState ring = session.world->ring_state();
+  const double t_s = session.world->time_s();
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("ringtoss_refused_" + std::to_string(getpid()));
+  std::filesystem::create_directories(folder);
+  const std::string header = "time_s,iiwa_joint_1_pos,iiwa_joint_1_vel\n";
+  std::ofstream(folder / "close_knots.csv") << header << "0,0,0\n1e-300,0.5,0\n";
+  std::ofstream(folder / "huge_velocity.csv") << header << "0,0,1e300\n1,0.1,0\n";
+  std::ofstream(folder / "fast.csv") << header << "0,0,0\n0.01,1,0\n";
+  for (const std::string& bad : std::vector<std::string>{"launch ring 1e300 1e300 1e300 0 0 0", "launch ring 0 0 2000 0 0 0", "launch ring 0 0 1 0 0 1e300",
+        "launch ring 0 0 1 200 0 0", "set ring velocity 0 0 0 5000 0 0", "set ring pose 1e300 0 0",
+        "follow " + (folder / "close_knots.csv").string(), "follow " + (folder / "huge_velocity.csv").string(),
+        "follow " + (folder / "fast.csv").string()}) {
+    EXPECT_THROW(ExecuteLine(session, bad), Error) << bad;
+    EXPECT_EQ(session.world->time_s(), t_s) << bad;
+    EXPECT_TRUE(session.world->ring_state().X_WRing.isApprox(ring.X_WRing)) << bad;
+    EXPECT_NO_THROW(ExecuteLine(session, "step")) << "after " << bad;
+    ExecuteLine(session, "reset");
+    ExecuteLine(session, "step 10");
+  }
+  std::filesystem::remove_all(folder);
 }
 
 TEST(CompletionTest, CompletesCommandsArgumentsAndNames) {

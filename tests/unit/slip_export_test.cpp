@@ -29,7 +29,7 @@ TEST(SlipExportTest, OneRowPerSampleWithMarginOneMinusCombined) {
   const std::filesystem::path csv = std::filesystem::temp_directory_path() / "ringtoss_slip_export_test.csv";
   std::filesystem::remove(csv);
   const std::string scene = std::string(RINGTOSS_SOURCE_DIR) + "/scenes/ring_toss.yaml";
-  std::vector<std::string> args = {"ringtoss", scene, "-c", "plan", "-c", "analyze slip --every 100",
+  std::vector<std::string> args = {"ringtoss", scene, "-c", "plan", "-c", "analyze slip --table --every 100",
                                    "-c", "export slip " + csv.string()};
   std::vector<const char*> argv;
   for (const auto& a : args) argv.push_back(a.c_str());
