@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "core/errors.h"
+#include "core/text/closest_word.h"
 #include "core/text/quote_text.h"
 
 namespace ringtoss::shell {
@@ -40,17 +42,48 @@ bool Accepts(ArgKind kind, const std::vector<std::string>& choices, std::string_
   }
 }
 
+// Why a word that looks like a number is not one we take (empty: it does not look like one).
+std::string NumberProblem(std::string_view word) {
+  std::string_view digits = word;
+  if (!digits.empty() && (digits.front() == '+' || digits.front() == '-')) digits.remove_prefix(1);
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  if (ec == std::errc::result_out_of_range) {
+    // from_chars says out of range for both ends; strtod tells them apart.
+    const double magnitude = std::strtod(std::string(digits).c_str(), nullptr);
+    return magnitude == 0.0 || std::abs(magnitude) < 1.0 ? " (it underflows a double, below 2.2e-308: write 0 for zero)"
+                                                          : " (beyond a double's range, 1.8e308)";
+  }
+  if (ec == std::errc() && end == digits.data() + digits.size() && !std::isfinite(value)) return " (not finite)";
+  // "10deg": a number with a unit glued on.
+  for (const std::string_view unit : {"deg", "rad"}) {
+    if (word.size() > unit.size() && word.ends_with(unit) && ParseNumber(word.substr(0, word.size() - unit.size()))) {
+      return " (write " + std::string(word.substr(0, word.size() - unit.size())) + " " + std::string(unit) +
+             ", with a space)";
+    }
+  }
+  return "";
+}
+
 // Throws when `word` is not of the argument's kind.
 void Check(const std::string& name, ArgKind kind, const std::vector<std::string>& choices,
            std::string_view word) {
   if (Accepts(kind, choices, word)) return;
   switch (kind) {
     case ArgKind::kNumber:
-      throw InputError(name + " must be a finite number, got " + Quote(word));
-    case ArgKind::kInteger:
-      throw InputError(name + " must be a whole number, got " + Quote(word));
-    case ArgKind::kChoice:
-      throw InputError(name + " must be one of " + JoinChoices(choices) + ", got " + Quote(word));
+      throw InputError(name + " must be a finite number, got " + Quote(word) + NumberProblem(word));
+    case ArgKind::kInteger: {
+      std::string_view digits = word;
+      if (!digits.empty() && (digits.front() == '+' || digits.front() == '-')) digits.remove_prefix(1);
+      const bool all_digits = !digits.empty() && digits.find_first_not_of("0123456789") == std::string_view::npos;
+      throw InputError(name + " must be a whole number, got " + Quote(word) +
+                       (all_digits ? " (beyond 9223372036854775807)" : ""));
+    }
+    case ArgKind::kChoice: {
+      const auto near = ClosestWord(word, choices);
+      throw InputError(name + " must be one of " + JoinChoices(choices) + ", got " + Quote(word) +
+                       (near ? " (did you mean " + *near + "?)" : ""));
+    }
     default:
       return;
   }
@@ -200,11 +233,35 @@ MatchedCommand CommandTable::Match(const std::vector<std::string>& words) const 
     std::string list;
     for (const auto& next : nexts) list += (list.empty() ? "" : ", ") + next;
     if (length < words.size()) {
-      throw InputError("unknown " + joined + " command " + Quote(words[length]) + " (expected one of: " + list + ")");
+      const auto near = ClosestWord(words[length], nexts);
+      throw InputError("unknown " + joined + " command " + Quote(words[length]) +
+                       (near ? " (did you mean " + joined + " " + *near + "? expected one of: " + list + ")"
+                             : " (expected one of: " + list + ")"));
     }
     throw InputError(joined + ": expected one of: " + list);
   }
+  std::vector<std::string> firsts;
+  for (const Command& command : commands_) {
+    const std::string first = SplitWords(command.name).front();
+    if (std::find(firsts.begin(), firsts.end(), first) == firsts.end()) firsts.push_back(first);
+  }
+  if (const auto near = ClosestWord(words[0], firsts)) {
+    throw InputError("unknown command " + Quote(words[0]) + " (did you mean " + *near + "? type 'help' for the list)");
+  }
   throw InputError("unknown command " + Quote(words[0]) + " (type 'help' for the list)");
+}
+
+std::vector<std::string> CommandTable::ChoicesAsSeen(const Command& command, const ArgSpec& spec) const {
+  std::vector<std::string> choices = spec.choices;
+  if (spec.kind != ArgKind::kChoice || &spec != &command.args.front()) return choices;
+  // "show bogus": the longer commands ("show plan") are choices too, as far as the user can tell.
+  const std::vector<std::string> name = SplitWords(command.name);
+  for (const Command* other : WithPrefix(name)) {
+    if (other == &command) continue;
+    const std::string next = SplitWords(other->name)[name.size()];
+    if (std::find(choices.begin(), choices.end(), next) == choices.end()) choices.push_back(next);
+  }
+  return choices;
 }
 
 Args CommandTable::Bind(const Command& command, const std::vector<std::string>& arg_words) const {
@@ -227,9 +284,15 @@ Args CommandTable::Bind(const Command& command, const std::vector<std::string>& 
                                      [&](const OptionSpec& o) { return o.name == name; });
     if (option == command.options.end()) {
       std::string known;
-      for (const auto& o : command.options) known += (known.empty() ? "" : ", ") + o.name;
+      std::vector<std::string> names;
+      for (const auto& o : command.options) {
+        known += (known.empty() ? "" : ", ") + o.name;
+        names.push_back(o.name);
+      }
+      const auto near = ClosestWord(name, names);
       throw InputError("unknown option " + Quote(name) +
-                       (known.empty() ? " (this command takes none)" : " (options: " + known + ")"));
+                       (known.empty() ? " (this command takes none)"
+                                      : (near ? " (did you mean " + *near + "? options: " : " (options: ") + known + ")"));
     }
     if (args.has(name)) throw InputError("option " + name + " given twice");
     if (!option->takes_value) {
@@ -265,6 +328,7 @@ Args CommandTable::Bind(const Command& command, const std::vector<std::string>& 
   const std::string usage = " (usage: " + command.Usage() + ")";
   std::size_t next = 0;
   const ArgSpec* skipped = nullptr;  // the last optional argument passed over
+  std::size_t skipped_at = 0;        // at which word
   for (const ArgSpec& spec : command.args) {
     if (spec.repeated) {
       // Takes every remaining word; when more arguments follow, only the words it accepts.
@@ -292,9 +356,10 @@ Args CommandTable::Bind(const Command& command, const std::vector<std::string>& 
     const std::string& word = positional[next];
     if (spec.optional && !Accepts(spec.kind, spec.choices, word)) {
       skipped = &spec;
+      skipped_at = next;
       continue;
     }
-    Check(spec.name, spec.kind, spec.choices, word);
+    Check(spec.name, spec.kind, ChoicesAsSeen(command, spec), word);
     args.values_[spec.name] = {word};
     if (spec.kind == ArgKind::kNumber) args.numbers_[spec.name] = {*ParseNumber(word)};
     ++next;
@@ -302,6 +367,10 @@ Args CommandTable::Bind(const Command& command, const std::vector<std::string>& 
   if (next < positional.size()) {
     // A word that fits nothing: most likely a misspelt optional word ("grad" for deg|rad).
     if (skipped && skipped->kind == ArgKind::kChoice && next + 1 == positional.size() && !ParseNumber(positional[next])) {
+      Check(skipped->name, skipped->kind, ChoicesAsSeen(command, *skipped), positional[next]);
+    }
+    // A bad value where an optional number was due ("1 2 3 4 5 x" for VX..WZ): say what it should be.
+    if (skipped && skipped_at == next && (skipped->kind == ArgKind::kNumber || skipped->kind == ArgKind::kInteger)) {
       Check(skipped->name, skipped->kind, skipped->choices, positional[next]);
     }
     throw InputError("unexpected argument " + Quote(positional[next]) + usage);

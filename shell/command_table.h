@@ -110,6 +110,9 @@ class CommandTable {
   Args Bind(const Command& command, const std::vector<std::string>& arg_words) const;
 
  private:
+  // An argument's choices, with the next words of longer commands when it is the first argument.
+  std::vector<std::string> ChoicesAsSeen(const Command& command, const ArgSpec& spec) const;
+
   std::vector<Command> commands_;  // sorted by name
 };
 

@@ -38,6 +38,13 @@ void Help(CommandContext& c) {
   for (const auto& word : words) name += (name.empty() ? "" : " ") + word;
   if (const Command* command = table.Find(name)) {
     PrintCommandHelp(*command, out);
+    // Longer commands that start with this one ("show" and "show plan").
+    bool first = true;
+    for (const Command* other : table.WithPrefix(words)) {
+      if (other == command) continue;
+      out << (first ? "\nsee also:\n" : "") << "  " << other->Usage() << "\n      " << other->summary << "\n";
+      first = false;
+    }
     return;
   }
   const auto family = table.WithPrefix(words);

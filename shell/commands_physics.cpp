@@ -208,7 +208,7 @@ void SetSolverIterations(CommandContext& c) {
 
 void SetSolverThreshold(CommandContext& c) {
   const double threshold = c.args.number("T");
-  if (threshold < 0) throw InputError("residual threshold must be >= 0, got " + Fixed(threshold));
+  if (threshold < 0) throw InputError("residual threshold must be >= 0, got " + ShortestText(threshold));
   if (c.session.world) c.session.world->SetResidualThreshold(threshold);
   c.session.physics_settings.residual_threshold = threshold;
 }

@@ -11,6 +11,7 @@
 
 #include "core/analysis/reach_map.h"
 #include "core/errors.h"
+#include "core/text/number_text.h"
 #include "core/text/quote_text.h"
 #include "core/plot/chart.h"
 #include "core/plot/experiment_figures.h"
@@ -95,7 +96,7 @@ void PlotReachCommand(CommandContext& c) {
 // STEPS given as a number: a whole number >= 1.
 int Steps(double value, const char* option) {
   if (!(value >= 1.0) || value > 200.0 || value != std::floor(value)) {
-    throw InputError(std::string(option) + " STEPS must be a whole number from 1 to 200, got " + Fixed(value));
+    throw InputError(std::string(option) + " STEPS must be a whole number from 1 to 200, got " + ShortestText(value));
   }
   return static_cast<int>(value);
 }

@@ -58,8 +58,7 @@ void SetJoints(CommandContext& c) {
 
 void SetJoint(CommandContext& c) {
   SceneState& scene = c.session.RequireScene();
-  const RobotModel& robot = scene.robot();
-  const Joint& joint = robot.joints()[robot.GetJointIndex(c.args.word("NAME"))];
+  const Joint& joint = scene.SettableJoint(c.args.word("NAME"));
   const bool degrees = c.args.has("UNIT") && c.args.word("UNIT") == "deg";
   if (degrees && !IsAngular(joint)) throw InputError("joint " + joint.name + " is prismatic: its value is in m, not deg");
   scene.SetJointPosition(joint.name, ToJointUnits(joint, c.args.number("VALUE"), degrees));

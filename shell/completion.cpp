@@ -120,6 +120,17 @@ Completion Complete(const Session& session, std::string_view line) {
         // An optional argument may be skipped: offer the next one's words too.
         for (std::size_t k = spec ? static_cast<std::size_t>(spec - specs.data()) : specs.size(); k < specs.size();
              ++k) {
+          if (specs[k].kind == ArgKind::kCommand) {
+            // A command name of several words ("help set "): the words that may follow those typed.
+            const std::vector<std::string> typed(before.begin() + static_cast<std::ptrdiff_t>(command_words), before.end());
+            for (const Command& c : session.commands.commands()) {
+              const auto name = NameWords(c.name);
+              if (name.size() > typed.size() && std::equal(typed.begin(), typed.end(), name.begin())) {
+                candidates.push_back(name[typed.size()]);
+              }
+            }
+            break;
+          }
           const auto more = ArgCandidates(session, specs[k], result.partial);
           candidates.insert(candidates.end(), more.begin(), more.end());
           if (!specs[k].optional) break;

@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "core/errors.h"
+#include "core/text/number_text.h"
 #include "shell/format.h"
 
 namespace ringtoss::shell {
@@ -37,7 +38,7 @@ TossPlanOptions OptionsFromArgs(const Session& session, const Args& args) {
   if (args.has("--travel")) {
     const double travel_deg = args.number("--travel");
     if (!(travel_deg > 0.0) || travel_deg > 720.0) {
-      throw InputError("--travel must be > 0 and <= 720 deg, got " + Fixed(travel_deg));
+      throw InputError("--travel must be > 0 and <= 720 deg, got " + ShortestText(travel_deg));
     }
     o.circular.travel_rad = travel_deg * kRadPerDeg;
   }

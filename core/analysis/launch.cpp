@@ -5,12 +5,13 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/text/number_text.h"
 
 namespace ringtoss {
 
 LaunchReport LaunchRing(PhysicsWorld& world, const Scene& scene, const RingState& start, double timeout_s) {
   if (!std::isfinite(timeout_s) || timeout_s <= 0 || timeout_s > 3600) {
-    throw InputError("timeout must be > 0 and <= 3600 s, got " + std::to_string(timeout_s));
+    throw InputError("timeout must be > 0 and <= 3600 s, got " + ShortestText(timeout_s));
   }
   if (scene.game != Game::kRingOverPeg) {
     throw InputError("the ring lies static in game peg_into_ring: there is no ring to launch");

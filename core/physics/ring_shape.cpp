@@ -55,10 +55,17 @@ void ValidateOptions(const RingSpec& ring, const RingShapeOptions& options) {
   if (!std::isfinite(angle) || angle <= 0.0 || angle > kPi / 3.0 + 1e-12) {
     throw InputError("ring dent half-angle must be in (0, 60 deg], got " + Num(angle * 180.0 / kPi) + " deg");
   }
-  double smallest_cut_m = ring.minor_radius_m;
-  if (ring.profile == RingProfile::kFlat) smallest_cut_m = flat * ring.minor_radius_m;
-  if (ring.profile == RingProfile::kDented) smallest_cut_m = dent * ring.minor_radius_m;
+  double cut_fraction = 1.0;
+  if (ring.profile == RingProfile::kFlat) cut_fraction = flat;
+  if (ring.profile == RingProfile::kDented) cut_fraction = dent;
+  const double smallest_cut_m = cut_fraction * ring.minor_radius_m;
   const double margin = options.hull_margin_m;
+  if (std::isfinite(margin) && margin >= 0.0 && margin > 0.25 * smallest_cut_m && margin == RingShapeOptions{}.hull_margin_m) {
+    // The scene's tube, not our margin, is what is wrong: say so in its terms.
+    throw InputError("ring.minor_radius " + Num(ring.minor_radius_m) + " m is too thin for the ring's collision shape (" +
+                     RingProfileName(ring.profile) + " profile): it needs at least " +
+                     Num(4.0 * margin / cut_fraction) + " m");
+  }
   if (!std::isfinite(margin) || margin < 0.0 || margin > 0.25 * smallest_cut_m) {
     throw InputError("ring hull margin must be in [0, " + Num(0.25 * smallest_cut_m) + "] m, got " + Num(margin));
   }

@@ -7,7 +7,9 @@
 
 #include "core/errors.h"
 #include "core/math/pose.h"
+#include "core/text/closest_word.h"
 #include "core/text/number_text.h"
+#include "core/text/quote_text.h"
 
 namespace ringtoss {
 namespace {
@@ -39,14 +41,17 @@ void CheckPositionLimits(const RobotModel& robot, const Eigen::VectorXd& q) {
     if (q(i) < joint.limits.lower - kLimitTolerance || q(i) > joint.limits.upper + kLimitTolerance) {
       std::ostringstream msg;
       msg.precision(6);
-      msg << std::fixed << "joint " << joint.name << " = " << q(i);
+      // A value of 1e308 is said as such, not as 309 digits (nor its degrees as inf).
+      const bool huge = !(std::abs(q(i)) < 1e9);
+      msg << std::fixed << "joint " << joint.name << " = " << (huge ? ShortestText(q(i)) : FixedText(q(i), 6));
       if (joint.type == JointType::kPrismatic) {
         msg << " m is outside its limits [" << joint.limits.lower << ", " << joint.limits.upper << "] m";
       } else {
         // Degrees beside radians: users often type degrees.
         constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-        msg << " rad (" << std::setprecision(2) << q(i) * kDegPerRad << std::setprecision(6)
-            << " deg) is outside its limits [" << joint.limits.lower << ", " << joint.limits.upper << "] rad ("
+        msg << " rad";
+        if (!huge) msg << " (" << FixedText(q(i) * kDegPerRad, 2) << " deg)";
+        msg << " is outside its limits [" << joint.limits.lower << ", " << joint.limits.upper << "] rad ("
             << std::setprecision(2) << joint.limits.lower * kDegPerRad << " to " << joint.limits.upper * kDegPerRad
             << " deg)";
       }
@@ -73,8 +78,22 @@ void SceneState::SetPositions(const Eigen::VectorXd& q) {
   q_ = q;
 }
 
+const Joint& SceneState::SettableJoint(std::string_view joint_name) const {
+  const std::optional<int> index = robot_.FindJoint(joint_name);
+  if (!index) {
+    // Only the joints one can set: the fixed ones are no help here.
+    const std::vector<std::string> names = robot_.position_names();
+    std::string list;
+    for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
+    const auto near = ClosestWord(joint_name, names);
+    throw InputError("unknown joint " + QuotedWord(joint_name) + (near ? " (did you mean " + *near + "?" : " (") +
+                     (near ? " movable joints: " : "movable joints: ") + list + ")");
+  }
+  return robot_.joints()[*index];
+}
+
 void SceneState::SetJointPosition(std::string_view joint_name, double position) {
-  const Joint& joint = robot_.joints()[robot_.GetJointIndex(joint_name)];
+  const Joint& joint = SettableJoint(joint_name);
   if (joint.q_index < 0) throw InputError("joint " + joint.name + " is fixed");
   Eigen::VectorXd q = q_;
   q(joint.q_index) = position;

@@ -31,6 +31,9 @@ class SceneState {
   void SetPositions(const Eigen::VectorXd& q);
   // Throws InputError for an unknown or fixed joint, LimitError outside the limits.
   void SetJointPosition(std::string_view joint_name, double position);
+  // The joint of that name; InputError for an unknown one, listing the movable joints (and the
+  // nearest name).
+  const Joint& SettableJoint(std::string_view joint_name) const;
 
   // Throws InputError when the pose is not finite.
   void SetRingPose(const Eigen::Isometry3d& X_WRing);

@@ -183,8 +183,10 @@ TEST_F(PhysicsWorldTest, SameCommandsGiveTheSameNumbers) {
 TEST_F(PhysicsWorldTest, BlowUpsStopWithTheLastGoodState) {
   auto world = MakeWorld();
   world->Step(5);
+  // Beyond the bounds at once is refused (below); just inside, the first step takes it past 1000 m.
   RingState wild = world->ring_state();
-  wild.v_WRing = Eigen::Vector3d(0, 0, 150);
+  wild.X_WRing.translation() = Eigen::Vector3d(999.95, 0, 1);
+  wild.v_WRing = Eigen::Vector3d(99, 0, 0);
   world->SetRingState(wild);
   EXPECT_THROW(world->Step(1), SimulationError);
   EXPECT_DOUBLE_EQ(world->time_s(), 0.005);
@@ -200,6 +202,15 @@ TEST_F(PhysicsWorldTest, BadInputIsRejectedAndChangesNothing) {
   EXPECT_TRUE(world->ring_state().X_WRing.isApprox(before.X_WRing));
   EXPECT_THROW(world->SetTimeStep(0.0), InputError);
   EXPECT_THROW(world->SetTimeStep(-1e-3), InputError);
+  EXPECT_THROW(world->SetTimeStep(1e-12), InputError);  // below 1e-5 s
+  RingState fast = world->ring_state();
+  fast.v_WRing = Eigen::Vector3d(0, 0, 150);  // beyond the 100 m/s the step calls absurd
+  EXPECT_THROW(world->SetRingState(fast), InputError);
+  fast = world->ring_state();
+  fast.X_WRing.translation() = Eigen::Vector3d(1e300, 1e300, 1e300);
+  EXPECT_THROW(world->SetRingState(fast), InputError);
+  EXPECT_TRUE(world->ring_state().X_WRing.isApprox(before.X_WRing));
+  EXPECT_NO_THROW(world->Step(1));
   EXPECT_THROW(world->SetFriction(SceneBody::kRing, -0.5, std::nullopt, std::nullopt), InputError);
   EXPECT_THROW(world->SetGripperForceLimit(500.0), InputError);
   EXPECT_THROW(world->CommandGripperWidth(1.0), InputError);

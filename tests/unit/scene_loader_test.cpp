@@ -415,11 +415,15 @@ TEST(SceneLoaderErrorTest, OutOfRangeValues) {
   ExpectError(WithLine(15, "  length: 0.25\n  friction: -0.2"), 16, {"peg.friction must be >= 0, got -0.2"});
   ExpectError(WithLine(10, "  size: [0.3, 0.08, 0.4]\n  friction: -1"), 11, {"platform.friction must be >= 0, got -1"});
   ExpectError(kMinimal + "ground:\n  friction: -1\n", 19, {"ground.friction must be >= 0, got -1"});
-  ExpectError(kMinimal + "time_step: 0\n", 18, {"time_step must be > 0 and <= 0.1 s, got 0"});
-  ExpectError(kMinimal + "time_step: -0.001\n", 18, {"time_step must be > 0 and <= 0.1 s, got -0.001"});
-  ExpectError(kMinimal + "time_step: 0.5\n", 18, {"time_step must be > 0 and <= 0.1 s, got 0.5"});
+  ExpectError(kMinimal + "time_step: 0\n", 18, {"time_step must be >= 1e-05 and <= 0.01 s, got 0"});
+  ExpectError(kMinimal + "time_step: -0.001\n", 18, {"time_step must be >= 1e-05 and <= 0.01 s, got -0.001"});
+  ExpectError(kMinimal + "time_step: 0.5\n", 18, {"time_step must be >= 1e-05 and <= 0.01 s, got 0.5"});
+  // The same bounds as set timestep and the world (the loader took 0.05 and 1e-300, no world did).
+  ExpectError(kMinimal + "time_step: 0.05\n", 18, {"time_step must be >= 1e-05 and <= 0.01 s, got 0.05"});
+  ExpectError(kMinimal + "time_step: 1e-300\n", 18, {"time_step must be >= 1e-05 and <= 0.01 s, got 1e-300"});
+  EXPECT_NO_THROW(Parse(kMinimal + "time_step: 1e-5\n"));
   ExpectError(WithLine(2, "  urdf: models/iiwa14_wsg50.urdf\n  gripper_force_limit: 0"), 3, {"robot.gripper_force_limit must be > 0, got 0"});
-  EXPECT_NO_THROW(Parse(kMinimal + "time_step: 0.1\n"));
+  EXPECT_NO_THROW(Parse(kMinimal + "time_step: 0.01\n"));
 }
 
 TEST(SceneLoaderErrorTest, ProfileAndPose) {

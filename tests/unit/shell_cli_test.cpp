@@ -177,6 +177,10 @@ TEST(CompletionTest, CompletesCommandsArgumentsAndNames) {
   EXPECT_EQ(Complete(session, "ja").candidates, (std::vector<std::string>{"jacobian"}));
   EXPECT_EQ(Complete(session, "set j").candidates, (std::vector<std::string>{"joint", "joints"}));
   EXPECT_EQ(Complete(session, "set ring ").candidates, (std::vector<std::string>{"pose", "velocity"}));
+  // help takes a command of several words: after "help set " come set's subcommands.
+  EXPECT_EQ(Complete(session, "help set ri").candidates, (std::vector<std::string>{"ring"}));
+  EXPECT_EQ(Complete(session, "help set ring ").candidates, (std::vector<std::string>{"pose", "velocity"}));
+  EXPECT_EQ(Complete(session, "help pl").candidates, (std::vector<std::string>{"plan", "plot"}));
   EXPECT_EQ(Complete(session, "show ri").candidates, (std::vector<std::string>{"ring"}));
   EXPECT_EQ(Complete(session, "help so").candidates, (std::vector<std::string>{"source"}));
   // Names come from the loaded robot.

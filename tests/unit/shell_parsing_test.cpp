@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
+#include "core/text/closest_word.h"
 #include "shell/command_table.h"
 #include "shell/format.h"
 #include "shell/tokenizer.h"
@@ -153,6 +154,38 @@ TEST(CommandTableTest, TheShellsTableIsConsistent) {
                            "set platform pose", "fk", "jacobian", "echo", "source", "quit"}) {
     EXPECT_NE(table.Find(name), nullptr) << name;
   }
+}
+
+// An offending word is echoed at most ~80 bytes (a 10 MB word was echoed whole) and without
+// control bytes; typos get a suggestion.
+TEST(CommandTableTest, ErrorsQuoteShortlyAndSuggest) {
+  const CommandTable table = BuildCommandTable();
+  const std::string huge(10'000'000, 'x');
+  try {
+    table.Match({huge});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 200u);
+    EXPECT_NE(std::string(e.what()).find("(10000000 bytes)"), std::string::npos) << e.what();
+  }
+  try {
+    table.Match({"pl\033]0;x\007"});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find('\033'), std::string::npos) << e.what();
+  }
+  try {
+    table.Match({"plna"});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "unknown command 'plna' (did you mean plan? type 'help' for the list)");
+  }
+  EXPECT_EQ(ClosestWord("stat", {"state", "step"}), "state");
+  EXPECT_EQ(ClosestWord("xy", {"fk", "ik"}), std::nullopt);
+  EXPECT_EQ(ClosestWord("joint_9", {"joint_1", "joint_2"}), std::nullopt);  // a tie: no guess
+  EXPECT_EQ(TypoDistance("plna", "plan"), 1u);
+  EXPECT_EQ(TypoDistance("", "abc"), 3u);
+  EXPECT_EQ(TypoDistance("kitten", "sitting"), 3u);
 }
 
 TEST(FormatTest, FixedIsDeterministicAndSignless) {

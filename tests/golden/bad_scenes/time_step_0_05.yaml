@@ -1,4 +1,4 @@
-# expect: time_step must be >= 1e-05 and <= 0.01 s, got 0.05 (the loader took it; no world did)
+# expect: time_step must be >= 1e-05 and <= 0.01 s, got 0.05
 # One mistake: an absurdly large time step.
 robot:
   urdf: ../../../scenes/models/iiwa14_wsg50.urdf

@@ -1,4 +1,4 @@
-# expect: time_step must be >= 1e-05 and <= 0.01 s, got 1e-300 (t stayed 0)
+# expect: time_step must be >= 1e-05 and <= 0.01 s, got 1e-300
 # One mistake: a zero time step.
 robot:
   urdf: ../../../scenes/models/iiwa14_wsg50.urdf
