@@ -363,13 +363,15 @@ void RenderPanel(SvgWriter& w, const Panel& panel, const PanelLayout& L, int ind
   // Frame, ticks, labels, title.
   out << "<rect x=\"" << Px(left) << "\" y=\"" << Px(top) << "\" width=\"" << Px(L.width_px) << "\" height=\""
       << Px(L.height_px) << "\" fill=\"none\" stroke=\"#444444\" stroke-width=\"1\"/>\n";
-  const int x_decimals = L.x_ticks.size() > 1 ? TickDecimals(L.x_ticks[1] - L.x_ticks[0]) : 2;
+  const int x_decimals = L.x_ticks.size() > 1 && panel.x_tick_labels.empty() ? TickDecimals(L.x_ticks[1] - L.x_ticks[0]) : 2;
   const int y_decimals = L.y_ticks.size() > 1 ? TickDecimals(L.y_ticks[1] - L.y_ticks[0]) : 2;
-  for (double t : L.x_ticks) {
-    const double x = L.PixelX(t);
+  for (std::size_t k = 0; k < L.x_ticks.size(); ++k) {
+    const double x = L.PixelX(L.x_ticks[k]);
     out << "<line x1=\"" << Px(x) << "\" y1=\"" << Px(bottom) << "\" x2=\"" << Px(x) << "\" y2=\"" << Px(bottom + 5)
         << "\" stroke=\"#444444\" stroke-width=\"1\"/>\n";
-    w.Text(x, bottom + 17, FixedText(t, x_decimals), kTextSize, "middle");
+    const std::string text =
+        panel.x_tick_labels.empty() ? FixedText(L.x_ticks[k], x_decimals) : panel.x_tick_labels[k].second;
+    w.Text(x, bottom + 17, text, kTextSize, "middle");
   }
   for (double t : L.y_ticks) {
     const double y = L.PixelY(t);
@@ -535,6 +537,13 @@ FigureLayout Layout(const Figure& figure) {
     }
     L.x_ticks = x_step ? TicksWithStep(L.x.min, L.x.max, *x_step) : NiceTicks(L.x.min, L.x.max, x_target);
     L.y_ticks = y_step ? TicksWithStep(L.y.min, L.y.max, *y_step) : NiceTicks(L.y.min, L.y.max, y_target);
+    if (!panel.x_tick_labels.empty()) {
+      L.x_ticks.clear();
+      for (const auto& [x, label] : panel.x_tick_labels) L.x_ticks.push_back(x);
+    }
+    if (panel.y_whole_ticks) {
+      L.y_ticks = TicksWithStep(L.y.min, L.y.max, std::max(1.0, std::round(NiceStep(L.y.max - L.y.min, y_target))));
+    }
     layout.panels.push_back(std::move(L));
   }
   return layout;

@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ringtoss::plot {
@@ -142,6 +143,10 @@ struct Panel {
   std::optional<Range> y_range{};
   LegendPlace legend = LegendPlace::kTopRight;
   bool grid = true;
+  // x ticks with names of their own (bins, categories) in place of numbers; empty: numeric ticks.
+  std::vector<std::pair<double, std::string>> x_tick_labels{};
+  // Counts: y ticks at whole numbers only (no half a trial).
+  bool y_whole_ticks = false;
 
   // Drawn in this order: bands, shapes, reference lines, lines, markers, notes.
   std::vector<Band> bands{};

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -405,6 +406,12 @@ TEST(ReachFigureTest, CellsHaveTheirResultsColourWhereTheyAre) {
   EXPECT_NE(ReachCategoryColour("ok"), ReachCategoryColour("joint velocity limit"));
 }
 
+// With RINGTOSS_PLOT_DIR set, the SVGs the tests rasterise are written there too, to look at.
+std::string Dumped(const std::string& name, const std::string& svg) {
+  if (const char* dir = std::getenv("RINGTOSS_PLOT_DIR")) std::ofstream(std::string(dir) + "/" + name + ".svg") << svg;
+  return svg;
+}
+
 // Count of pixels near `colour` within r px of a data point of a panel.
 int HitsNear(const Raster& raster, const PanelLayout& L, double x, double y, double r_px, const Rgb& colour) {
   return raster.Count(colour, L.PixelX(x) - r_px, L.PixelY(y) - r_px, L.PixelX(x) + r_px, L.PixelY(y) + r_px);
@@ -481,6 +488,118 @@ TEST(ExperimentFigureTest, SlipMarginLineAndNoCapacityStretch) {
   EXPECT_TRUE(shade.r > 220 && shade.g < 220 && shade.b < 220) << shade.r << " " << shade.g << " " << shade.b;
   const Rgb clear = raster.At(L.PixelX(0.43), L.PixelY(0.31));  // right of the legend (bottom left)
   EXPECT_TRUE(clear.r > 240 && clear.g > 240 && clear.b > 240);
+}
+
+
+// Item 15 of issue 16: plots that misled.
+
+// A histogram names its bins under the bars (it showed bin indexes 0..8, the names overlapping
+// along the top), counts whole trials on its y axis (it had ticks at 0.5), and an interrupted run's
+// title says how many of the targets were done.
+TEST(ExperimentFigureTest, TrialsHistogramNamesItsBinsAndCountsWholeTrials) {
+  const LoadedScene loaded = LoadSceneFile(kScenePath);
+  TrialsResult trials;
+  trials.band = DefaultTrialBand();
+  for (int k = 0; k < 4; ++k) {
+    TrialRecord t;
+    t.offset = {.distance_m = 0.7, .azimuth_rad = 1.0 + k};
+    t.done = k < 3;
+    t.result.on_target = true;
+    t.result.landing_error_m = 0.0005 + 0.004 * k;  // bins <1, 2-5 and 5-10 mm
+    trials.trials.push_back(t);
+  }
+  const Figure figure = TrialsFigure(loaded.scene, trials);
+  EXPECT_EQ(figure.title, "trials: 3 of 4 targets (interrupted), seed 1 (real grasp)");
+  const std::string svg = Dumped("trials_histogram", RenderSvg(figure));
+  for (const char* bin : {">&lt;1<", ">1-2<", ">2-5<", ">50-100<", ">&gt;100<"}) {
+    EXPECT_NE(svg.find(bin), std::string::npos) << bin;
+  }
+  const FigureLayout layout = Layout(figure);
+  const PanelLayout& H = layout.panels[1];
+  for (const double t : H.y_ticks) EXPECT_EQ(t, std::round(t)) << "a tick at " << t << " trials";
+  EXPECT_EQ(H.x_ticks.size(), LandingHistogramEdges_m().size() + 1);
+  Raster raster(RenderSvg(figure));
+  // Each bin's name is under its bar, and the names do not touch: ink under every tick, and a
+  // clear column between neighbours.
+  const double bottom = H.top_px + H.height_px;
+  for (std::size_t b = 0; b < H.x_ticks.size(); ++b) {
+    const double x = H.PixelX(H.x_ticks[b]);
+    EXPECT_GT(raster.Count(Hex("#000000"), x - 8, bottom + 7, x + 8, bottom + 20), 3) << "no name under bin " << b;
+    if (b + 1 < H.x_ticks.size()) {
+      const double mid = 0.5 * (x + H.PixelX(H.x_ticks[b + 1]));
+      EXPECT_EQ(raster.Count(Hex("#000000"), mid, bottom + 7, mid + 1, bottom + 20), 0) << "names touch after bin " << b;
+    }
+  }
+  // Nothing written across the top of the bars any more.
+  EXPECT_EQ(raster.Count(Hex("#000000"), H.left_px + 2, H.top_px + 2, H.left_px + H.width_px - 2, H.top_px + 14), 0);
+}
+
+// The first and last swept values are drawn whole (the range ended at them, cutting their markers
+// in half), and a value that did not run is a grey line at its x, not a point at 0 mm.
+TEST(ExperimentFigureTest, SweepDrawsEndValuesWholeAndFailedValuesAsNoLanding) {
+  SweepResult sweep;
+  sweep.parameter = SweepParameter::kTravelDeg;
+  for (const double travel : {60.0, 90.0, 120.0, 150.0, 180.0}) {
+    SweepPoint p;
+    p.value.number = travel;
+    p.done = true;
+    p.result.status = travel == 120.0 ? TrialStatus::kPlanFailed : TrialStatus::kRan;
+    p.result.landing_error_m = 0.002;
+    p.result.on_target = true;
+    sweep.points.push_back(p);
+  }
+  const Figure figure = SweepFigure(sweep);
+  const PanelLayout L = Layout(figure).panels[0];
+  Raster raster(Dumped("sweep_ends", RenderSvg(figure)));
+  const Rgb green = Hex("#2ca02c");
+  // An end marker has as much green as an inner one (cut in half, it had about half).
+  const int inner = HitsNear(raster, L, 90.0, 2.0, 6, green);
+  ASSERT_GT(inner, 10);
+  for (const double end : {60.0, 180.0}) {
+    EXPECT_GT(HitsNear(raster, L, end, 2.0, 6, green), 0.8 * inner) << "value " << end;
+  }
+  // The failed value: grey along its x in the middle of the panel; no marker at 0 mm.
+  const double x = L.PixelX(120.0);
+  EXPECT_GT(raster.Count(Hex("#7f7f7f"), x - 2, L.top_px + 0.3 * L.height_px, x + 2, L.top_px + 0.7 * L.height_px), 20);
+  EXPECT_GT(L.y.min, 1.0);  // nothing drawn at 0 mm pulled the axis down there
+}
+
+// An infinite ratio breaks its line and is shaded (the line bridged it at the neighbours' 0), and an
+// onset at the first sample shows (its line lay under the frame).
+TEST(ExperimentFigureTest, SlipPlotShowsUnboundedRatiosAndAnOnsetAtTheStart) {
+  SlipAnalysis a;
+  for (int i = 0; i <= 100; ++i) {
+    SlipSample s;
+    s.t_s = 0.01 * i;
+    s.torsion = i >= 30 && i <= 70 ? INFINITY : 0.0;
+    s.margin = i >= 30 && i <= 70 ? -INFINITY : 0.9;
+    s.tilt = 0.5;
+    s.sliding = 0.2;
+    s.squeeze = 0.3;
+    a.samples.push_back(s);
+  }
+  a.onset_time_s = 0.0;
+  const Figure figure = SlipFigure(a, nullptr);
+  const FigureLayout layout = Layout(figure);
+  const PanelLayout& M = layout.panels[0];
+  const PanelLayout& R = layout.panels[1];
+  Raster raster(Dumped("slip_unbounded", RenderSvg(figure)));
+  const Rgb torsion = Hex(kPalette[2]);
+  EXPECT_GT(HitsNear(raster, R, 0.1, 0.0, 2, torsion), 2);  // where it is 0
+  EXPECT_EQ(HitsNear(raster, R, 0.5, 0.0, 2, torsion), 0);  // where it is infinite: no line at 0
+  const Rgb shade = raster.At(R.PixelX(0.5), R.PixelY(0.25));
+  EXPECT_TRUE(shade.r > 220 && shade.g < 220 && shade.b < 220) << shade.r << " " << shade.g << " " << shade.b;
+  // The onset line at t = 0, inside the frame and visible.
+  const double x = M.PixelX(0.0);
+  EXPECT_GT(x, M.left_px + 3);
+  int reddish = 0;  // a dotted 1 px line: anti-aliased, so reddish rather than exactly its colour
+  for (double y = M.top_px + 2; y < M.top_px + M.height_px - 2; ++y) {
+    for (double dx = -1; dx <= 1; ++dx) {
+      const Rgb c = raster.At(x + dx, y);
+      reddish += c.r - c.g > 60 && c.r - c.b > 60;
+    }
+  }
+  EXPECT_GT(reddish, 20);
 }
 
 }  // namespace
