@@ -12,6 +12,7 @@ option(RINGTOSS_WERROR "Treat compiler warnings as errors" OFF)
 option(RINGTOSS_BUILD_TESTS "Build unit, golden and KDL tests" ON)
 option(RINGTOSS_BUILD_BENCH "Build Google Benchmark targets" ON)
 option(RINGTOSS_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(RINGTOSS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(RINGTOSS_WERROR)
@@ -20,6 +21,12 @@ endif()
 if(RINGTOSS_FUZZ)
   # Coverage instrumentation and sanitizers for every library the fuzz targets reach.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(RINGTOSS_SANITIZE)
+  # Every UB report is an error (a test that only prints one would pass).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libnlopt-cxx-dev libbullet-dev
   liborocos-kdl-dev libkdl-parser-dev libmujoco-dev
   librsvg2-dev librsvg2-bin   # the plot tests rasterise SVG with librsvg; rsvg-convert for looking at plots
+  clang libclang-rt-14-dev    # scripts/sanitize.sh (ASan + UBSan) and the fuzz targets
 )
 
 missing=()
