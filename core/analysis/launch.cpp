@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/physics/run_until.h"
 #include "core/text/number_text.h"
 
 namespace ringtoss {
@@ -16,6 +17,8 @@ LaunchReport LaunchRing(PhysicsWorld& world, const Scene& scene, const RingState
   if (scene.game != Game::kRingOverPeg) {
     throw InputError("the ring lies static in game peg_into_ring: there is no ring to launch");
   }
+  const double h_s = world.settings().time_step_s;
+  StepCountFor(timeout_s, h_s, "timeout");  // at most kMaxStepsPerRun steps: throws before anything moves
   world.SetRingState(start);  // validates
   LaunchReport report;
   report.start = start;
