@@ -6,9 +6,9 @@
 
 #include "core/analysis/launch.h"
 #include "core/errors.h"
-#include "core/text/quote_text.h"
 #include "core/physics/run_until.h"
 #include "core/text/number_text.h"
+#include "core/text/quote_text.h"
 #include "core/trajectory/trajectory_csv.h"
 #include "shell/commands.h"
 #include "shell/format.h"
