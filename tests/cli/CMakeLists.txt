@@ -4,4 +4,7 @@ foreach(check stdout_full stdin_dev_zero interrupt_run)
   add_test(NAME cli/${check}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_checks.sh $<TARGET_FILE:ringtoss> ${PROJECT_SOURCE_DIR} ${check})
   set_tests_properties(cli/${check} PROPERTIES TIMEOUT 60)
+  if(RINGTOSS_SANITIZE)
+    set_tests_properties(cli/${check} PROPERTIES ENVIRONMENT RINGTOSS_SANITIZED=1)
+  endif()
 endforeach()

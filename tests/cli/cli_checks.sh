@@ -24,8 +24,11 @@ case $check in
     expect_status $? 1
     ;;
   stdin_dev_zero)
-    # Under a 2 GB address-space limit, stdin from /dev/zero: one located error, quickly.
-    (ulimit -v 2000000; timeout 30 "$ringtoss" </dev/zero >/dev/null 2>"$tmp/err")
+    # Under a 2 GB address-space limit, stdin from /dev/zero: one located error, quickly. (ASan
+    # reserves terabytes of shadow address space, so a sanitizer build runs without the limit.)
+    limit=2000000
+    [[ ${RINGTOSS_SANITIZED:-} == 1 ]] && limit=unlimited
+    (ulimit -v $limit; timeout 30 "$ringtoss" </dev/zero >/dev/null 2>"$tmp/err")
     expect_status $? 1
     expect_err "<stdin>:1: error: line longer than 65536 bytes (not a script?)"
     ;;
