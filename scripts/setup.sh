@@ -18,6 +18,7 @@ packages=(
   librsvg2-dev librsvg2-bin   # the plot tests rasterise SVG with librsvg; rsvg-convert for looking at plots
   libjs-three                 # three.js, inlined into the page by `export replay`
   chromium nodejs             # the browser tests open that page in headless Chromium (tests/browser)
+  clang libclang-rt-14-dev    # scripts/sanitize.sh (ASan + UBSan) and the fuzz targets
 )
 
 missing=()

@@ -3,6 +3,7 @@
 #include <ostream>
 
 #include "core/errors.h"
+#include "core/text/quote_text.h"
 #include "shell/commands.h"
 #include "shell/format.h"
 #include "shell/script_runner.h"
@@ -37,10 +38,17 @@ void Help(CommandContext& c) {
   for (const auto& word : words) name += (name.empty() ? "" : " ") + word;
   if (const Command* command = table.Find(name)) {
     PrintCommandHelp(*command, out);
+    // Longer commands that start with this one ("show" and "show plan").
+    bool first = true;
+    for (const Command* other : table.WithPrefix(words)) {
+      if (other == command) continue;
+      out << (first ? "\nsee also:\n" : "") << "  " << other->Usage() << "\n      " << other->summary << "\n";
+      first = false;
+    }
     return;
   }
   const auto family = table.WithPrefix(words);
-  if (family.empty()) throw InputError("no command named '" + name + "' (type 'help' for the list)");
+  if (family.empty()) throw InputError("no command named " + QuotedWord(name) + " (type 'help' for the list)");
   for (const Command* command : family) out << "  " << command->Usage() << "\n      " << command->summary << "\n";
 }
 

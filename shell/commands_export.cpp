@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/text/quote_text.h"
 #include "core/execution/run_log.h"
 #include "core/physics/world_setup.h"
 #include "core/plot/replay_html.h"
@@ -52,7 +53,7 @@ void ExportTrajectoryCommand(CommandContext& c) {
   const TossPlan& plan = RequireCurrentPlan(c.session);
   const std::string& file = c.args.word("FILE");
   const bool csv = EndsWith(file, ".csv");
-  if (!csv && !EndsWith(file, ".json")) throw InputError("FILE must end in .csv or .json, got '" + file + "'");
+  if (!csv && !EndsWith(file, ".json")) throw InputError("FILE must end in .csv or .json, got " + QuotedWord(file));
   const double period_s = EveryFromArgs(c.args, plan.options.time_step_s, 1e-6);
   const std::filesystem::path path = c.session.ResolvePath(file);
   const JointTrajectory trajectory = plan.Trajectory(c.session.scene->robot());
@@ -69,7 +70,7 @@ void ExportLogCommand(CommandContext& c) {
   const ExecutionReport& report = RequireExecution(c.session);
   const std::string& file = c.args.word("FILE");
   if (!EndsWith(file, ".csv") && !EndsWith(file, ".json")) {
-    throw InputError("FILE must end in .csv or .json, got '" + file + "'");
+    throw InputError("FILE must end in .csv or .json, got " + QuotedWord(file));
   }
   const RunRecording& recording = *c.session.run_recording;
   const double every_s = EveryFromArgs(c.args, recording.time_step_s, 1e-6);
@@ -95,7 +96,7 @@ void ExportReplayCommand(CommandContext& c) {
   Session& session = c.session;
   const TossPlan& plan = RequireCurrentPlan(session);
   const std::string& file = c.args.word("FILE");
-  if (!EndsWith(file, ".html")) throw InputError("FILE must end in .html, got '" + file + "'");
+  if (!EndsWith(file, ".html")) throw InputError("FILE must end in .html, got " + QuotedWord(file));
   const double every_s = EveryFromArgs(c.args, 0.005, 0.001);
   if (every_s > 0.1) throw InputError("--every must be <= 0.1 s for a replay, got " + Fixed(every_s));
   const std::string three_path =

@@ -12,6 +12,7 @@
 #include "core/analysis/launch.h"
 #include "core/execution/miss_reason.h"
 #include "core/errors.h"
+#include "core/text/quote_text.h"
 #include "core/math/pose.h"
 #include "shell/commands.h"
 #include "shell/current_plan.h"
@@ -96,7 +97,7 @@ void PrintPlan(std::ostream& out, const TossPlan& p, const RobotModel& robot, Ga
   } else {
     out << "predicted_landing_m: none (never descends through the " << GoalName(game) << " height)\n";
   }
-  out << "planned_landing_error_m: " << Fixed(p.predicted.landing_error_m) << "\n"
+  out << "planned_landing_error_m: " << FixedOrNone(p.predicted.landing_error_m) << "\n"
       << "end_time_s: " << Fixed(p.end_time_s) << "\n"
       << "limits: "
       << (p.limit_violation ? "broken: " + DescribeLimitViolation(*p.limit_violation, robot) : std::string("within"))
@@ -134,7 +135,7 @@ std::vector<ReportEntry> ReportEntries(const TossPlan& p, const ExecutionReport&
   const bool peg_game = r.game == Game::kPegIntoRing;
   const std::string miss = MissReason(p, r);
   std::vector<ReportEntry> e;
-  auto num = [&](const std::string& k, double v) { e.push_back({k, Fixed(v), JsonNumber(v)}); };
+  auto num = [&](const std::string& k, double v) { e.push_back({k, FixedOrNone(v), JsonNumber(v)}); };
   auto vec = [&](const std::string& k, const Eigen::Vector3d& v) { e.push_back({k, FixedList(v), JsonList(v)}); };
   auto yes = [&](const std::string& k, bool b) { e.push_back({k, b ? "yes" : "no", b ? "true" : "false"}); };
   auto str = [&](const std::string& k, const std::string& s) { e.push_back({k, s, JsonString(s)}); };
@@ -278,7 +279,7 @@ void ExportFlightCommand(CommandContext& c) {
   RequireCurrentPlan(c.session);
   if (!c.session.execution) throw InputError("nothing executed yet: run 'execute' or 'toss' first");
   const std::string& file = c.args.word("FILE");
-  if (!EndsWith(file, ".csv")) throw InputError("FILE must end in .csv, got '" + file + "'");
+  if (!EndsWith(file, ".csv")) throw InputError("FILE must end in .csv, got " + QuotedWord(file));
   const ExecutionReport& r = *c.session.execution;
   std::ostringstream text;
   const bool peg_game = r.game == Game::kPegIntoRing;
@@ -297,11 +298,7 @@ void ExportFlightCommand(CommandContext& c) {
          << "," << Fixed(s.state.w_WB.x(), 9) << "," << Fixed(s.state.w_WB.y(), 9) << ","
          << Fixed(s.state.w_WB.z(), 9) << "\n";
   }
-  const std::filesystem::path path = c.session.ResolvePath(file);
-  std::ofstream out(path, std::ios::binary);
-  out << text.str();
-  out.close();
-  if (!out) throw InputError(file, "cannot write the file");
+  c.session.WriteOutputFile(file, text.str(), "the flight samples");
   c.session.out << "exported " << r.flight.size() << " flight samples to " << file << "\n";
 }
 
@@ -324,9 +321,9 @@ void LaunchPlannedCommand(CommandContext& c) {
       << "launch.w0_radps: " << FixedList(start.w_WRing) << "\n"
       << "predicted_crossing: " << crossing(r.predicted_crossing) << "\n"
       << "crossing: " << crossing(r.crossing) << "\n"
-      << "planned_landing_error_m: " << Fixed(plan.predicted.landing_error_m) << "\n"
-      << "predicted_landing_error_m: " << Fixed(r.predicted_landing_error_m) << "\n"
-      << "landing_error_m: " << Fixed(r.landing_error_m) << "\n"
+      << "planned_landing_error_m: " << FixedOrNone(plan.predicted.landing_error_m) << "\n"
+      << "predicted_landing_error_m: " << FixedOrNone(r.predicted_landing_error_m) << "\n"
+      << "landing_error_m: " << FixedOrNone(r.landing_error_m) << "\n"
       << "rest: " << (r.rested ? "yes" : "no (timeout)") << "\n"
       << "final.pose: " << PoseText(r.final_state.X_WRing) << "\n"
       << "over_peg: " << (r.over_peg.over_peg ? "yes" : "no") << " (" << r.over_peg.reason << ")\n";

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "shell/cli.h"
@@ -28,6 +32,40 @@ ShellRun RunShell(std::vector<std::string> args, const std::string& input = "", 
   std::ostringstream err;
   const int status = RunMain(static_cast<int>(argv.size()), argv.data(), terminal, in, out, err);
   return {status, out.str(), err.str()};
+}
+
+// A stream buffer that takes nothing, as stdout on a full disk.
+class FullBuffer : public std::streambuf {
+ protected:
+  int_type overflow(int_type) override { return traits_type::eof(); }
+  std::streamsize xsputn(const char*, std::streamsize) override { return 0; }
+};
+
+TEST(CliTest, OutputThatCannotBeWrittenIsAnError) {
+  FullBuffer full;
+  std::ostream out(&full);
+  std::istringstream in;
+  std::ostringstream err;
+  const char* argv[] = {"ringtoss", "-c", "echo hello"};
+  EXPECT_EQ(RunMain(3, argv, false, in, out, err), 1);
+  EXPECT_EQ(err.str(), "ringtoss: error: cannot write standard output\n");
+  // A script stops at the first line whose output is lost.
+  std::ostream out2(&full);
+  std::istringstream script("echo one\necho two\n");
+  std::ostringstream err2;
+  const char* argv2[] = {"ringtoss"};
+  EXPECT_EQ(RunMain(1, argv2, false, script, out2, err2), 1);
+  EXPECT_EQ(err2.str(), "<stdin>:1: error: cannot write the output\nringtoss: error: cannot write standard output\n");
+}
+
+// A line without end (stdin from /dev/zero, a binary file) is an error, not gigabytes of memory.
+TEST(CliTest, AnEndlessLineIsAnError) {
+  const ShellRun run = RunShell({}, std::string(200'000, 'a'));
+  EXPECT_EQ(run.status, 1);
+  EXPECT_EQ(run.err, "<stdin>:1: error: line longer than 65536 bytes (not a script?)\n");
+  const ShellRun prompt = RunShell({"--interactive"}, "echo a\n" + std::string(200'000, 'b') + "\necho never\n");
+  EXPECT_EQ(prompt.status, 0);
+  EXPECT_EQ(prompt.err, "error: line longer than 65536 bytes (not a script?); stopped reading\n");
 }
 
 TEST(CliTest, VersionAndHelp) {
@@ -99,6 +137,38 @@ TEST(SessionTest, FailedCommandsLeaveTheStateUnchanged) {
   EXPECT_NEAR(session.scene->q()(1), M_PI / 2, 1e-15);
 }
 
+// Refused inputs to the running world change nothing, so stepping goes on: a launch from 1e300 m
+// left the ring at 'overflow', and a followed CSV with knots 1e-300 s apart or velocities of 1e300
+// was accepted and failed every later step until a reset.
+TEST(SessionTest, RefusedWorldInputsLeaveTheWorldSteppable) {
+  const CommandTable table = BuildCommandTable();
+  std::ostringstream out;
+  Session session(table, out);
+  ExecuteLine(session, "load " + kScene);
+  ExecuteLine(session, "step 10");
+  const RingState ring = session.world->ring_state();
+  const double t_s = session.world->time_s();
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("ringtoss_refused_" + std::to_string(getpid()));
+  std::filesystem::create_directories(folder);
+  const std::string header = "time_s,iiwa_joint_1_pos,iiwa_joint_1_vel\n";
+  std::ofstream(folder / "close_knots.csv") << header << "0,0,0\n1e-300,0.5,0\n";
+  std::ofstream(folder / "huge_velocity.csv") << header << "0,0,1e300\n1,0.1,0\n";
+  std::ofstream(folder / "fast.csv") << header << "0,0,0\n0.01,1,0\n";
+  for (const std::string& bad : std::vector<std::string>{"launch ring 1e300 1e300 1e300 0 0 0", "launch ring 0 0 2000 0 0 0", "launch ring 0 0 1 0 0 1e300",
+        "launch ring 0 0 1 200 0 0", "set ring velocity 0 0 0 5000 0 0", "set ring pose 1e300 0 0",
+        "follow " + (folder / "close_knots.csv").string(), "follow " + (folder / "huge_velocity.csv").string(),
+        "follow " + (folder / "fast.csv").string()}) {
+    EXPECT_THROW(ExecuteLine(session, bad), Error) << bad;
+    EXPECT_EQ(session.world->time_s(), t_s) << bad;
+    EXPECT_TRUE(session.world->ring_state().X_WRing.isApprox(ring.X_WRing)) << bad;
+    EXPECT_NO_THROW(ExecuteLine(session, "step")) << "after " << bad;
+    ExecuteLine(session, "reset");
+    ExecuteLine(session, "step 10");
+  }
+  std::filesystem::remove_all(folder);
+}
+
 TEST(CompletionTest, CompletesCommandsArgumentsAndNames) {
   const CommandTable table = BuildCommandTable();
   std::ostringstream out;
@@ -107,6 +177,10 @@ TEST(CompletionTest, CompletesCommandsArgumentsAndNames) {
   EXPECT_EQ(Complete(session, "ja").candidates, (std::vector<std::string>{"jacobian"}));
   EXPECT_EQ(Complete(session, "set j").candidates, (std::vector<std::string>{"joint", "joints"}));
   EXPECT_EQ(Complete(session, "set ring ").candidates, (std::vector<std::string>{"pose", "velocity"}));
+  // help takes a command of several words: after "help set " come set's subcommands.
+  EXPECT_EQ(Complete(session, "help set ri").candidates, (std::vector<std::string>{"ring"}));
+  EXPECT_EQ(Complete(session, "help set ring ").candidates, (std::vector<std::string>{"pose", "velocity"}));
+  EXPECT_EQ(Complete(session, "help pl").candidates, (std::vector<std::string>{"plan", "plot"}));
   EXPECT_EQ(Complete(session, "show ri").candidates, (std::vector<std::string>{"ring"}));
   EXPECT_EQ(Complete(session, "help so").candidates, (std::vector<std::string>{"source"}));
   // Names come from the loaded robot.

@@ -12,6 +12,7 @@
 #include "core/analysis/flight.h"
 #include "core/kinematics/kinematics.h"
 #include "core/planning/toss_plan.h"
+#include "core/execution/miss_reason.h"
 #include "core/execution/toss_execution.h"
 #include "core/scene/scene_loader.h"
 #include "core/scene/scene_state.h"
@@ -146,9 +147,11 @@ TEST(ProfileTossTest, FlatAndDentedRingsLandOverThePegWithTheRealGrasp) {
     const LoadedScene loaded = LoadSceneFile(std::string(RINGTOSS_SOURCE_DIR) + scene);
     TossPlanOptions options;
     options.time_step_s = loaded.scene.time_step_s;
+    options.min_clearance_m = loaded.scene.min_clearance_m;  // the dented scene's is 5 mm
     const TossPlan plan = PlanToss(loaded.scene, loaded.robot, InitialQ(loaded), options);
     PhysicsWorld world(loaded.scene, loaded.robot, InitialQ(loaded), PhysicsSettings{});
     const ExecutionReport r = ExecuteTossPlan(world, loaded.scene, loaded.robot, plan, {});
+    EXPECT_TRUE(r.success()) << MissReason(plan, r);
     EXPECT_TRUE(r.released);
     EXPECT_FALSE(r.robot_touched_after_release) << r.robot_touch_link;
     EXPECT_LT(r.max_slip_m, 0.005);
