@@ -629,7 +629,8 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
       throw PlanError("no follow-through that keeps the hand off the flying " + std::string(ThrownObjectName(scene.game)) +
                       " keeps the clearance: " + nearest_scene.name_a + " within " + FixedText(nearest_scene.distance_m) +
                       " m of " + nearest_scene.name_b + " at t = " + FixedText(nearest_scene.t_s) + " s (minimum clearance " +
-                      ShortestText(options.min_clearance_m) + " m)");
+                      ShortestText(options.min_clearance_m) + " m, with " + ShortestText(kFollowThroughMargin_m) +
+                      " m to spare)");
     }
     plan.drop_away_backoff_mps2 = tried[*chosen].backoff_mps2;
     plan.drop_away_fall_fraction = tried[*chosen].fall_fraction;
