@@ -100,8 +100,11 @@ struct Peers {
           f.shapes.push_back({std::make_shared<fcl::Capsuled>(cap->getRadius(), 2.0 * cap->getHalfHeight()), X});
         }
       } else if (b.name == "ground") {
-        f.shapes.push_back({std::make_shared<fcl::Halfspaced>(Eigen::Vector3d::UnitZ(), scene.ground.height_m),
-                            Eigen::Isometry3d::Identity()});
+        // FCL's signed distance has no libccd support function for a half-space (it crashes): a
+        // 40 x 40 x 2 m box whose top is the ground.
+        Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+        X.translation().z() = scene.ground.height_m - 1.0;
+        f.shapes.push_back({std::make_shared<fcl::Boxd>(40.0, 40.0, 2.0), X});
       }
       fcl_bodies.push_back(std::move(f));
     }
