@@ -301,6 +301,13 @@ std::optional<int> CollisionModel::BodyOfLink(int link) const {
 
 const Eigen::Isometry3d& CollisionModel::scene_pose(int body) const { return scene_poses_.at(body); }
 
+Eigen::Isometry3d CollisionModel::BodyPose(int body, const std::vector<Eigen::Isometry3d>& X_WL,
+                                           const std::optional<Eigen::Isometry3d>& X_WThrown) const {
+  if (body == thrown_ && X_WThrown) return *X_WThrown;
+  if (bodies_[body].role == CollisionRole::kRobotLink) return X_WL[bodies_[body].link];
+  return scene_poses_[body];
+}
+
 int CollisionModel::RigidGroupOfLink(int link) const {
   return link >= 0 && link < static_cast<int>(rigid_group_of_link_.size()) ? rigid_group_of_link_[link] : -1;
 }

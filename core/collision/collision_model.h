@@ -79,6 +79,10 @@ class CollisionModel {
 
   // Pose of a static body (the thrown object's at the scene's start).
   const Eigen::Isometry3d& scene_pose(int body) const;
+  // Pose of any body: a robot link's from the link poses X_WL (ComputeLinkPoses), the thrown
+  // object at X_WThrown (nullopt: its scene pose), the static scene where it stands.
+  Eigen::Isometry3d BodyPose(int body, const std::vector<Eigen::Isometry3d>& X_WL,
+                             const std::optional<Eigen::Isometry3d>& X_WThrown = std::nullopt) const;
 
   // Signed distance between bodies a and b posed at X_WA and X_WB (the ground's pose is ignored).
   BodyDistance Distance(int a, const Eigen::Isometry3d& X_WA, int b, const Eigen::Isometry3d& X_WB) const;

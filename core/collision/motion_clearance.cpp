@@ -244,11 +244,9 @@ ClearanceReport CheckMotionClearance(const CollisionModel& model, const RobotMod
         q_at(t, q_t);
       }
       const std::vector<Eigen::Isometry3d> X_WL = ComputeLinkPoses(robot, q_t, m.X_WBase);
-      auto pose = [&](int b) -> Eigen::Isometry3d {
-        if (b == thrown) return held_now ? X_WL[m.held->hand_link] * m.held->X_LH : model.scene_pose(b);
-        if (bodies[b].role == CollisionRole::kRobotLink) return X_WL[bodies[b].link];
-        return model.scene_pose(b);
-      };
+      const std::optional<Eigen::Isometry3d> X_WHeld =
+          held_now ? std::optional(X_WL[m.held->hand_link] * m.held->X_LH) : std::nullopt;
+      auto pose = [&](int b) { return model.BodyPose(b, X_WL, X_WHeld); };
       for (int p : active) {
         if (due[p] > t + 1e-12) continue;
         const Pair& pr = pairs[p];
@@ -296,11 +294,9 @@ ClearanceReport CheckMotionClearance(const CollisionModel& model, const RobotMod
     if (lowest_bound.found() && lowest_bound.distance_m < sc.min.distance_m) {
       q_at(lowest_bound.t_s, q_t);
       const std::vector<Eigen::Isometry3d> X_WL = ComputeLinkPoses(robot, q_t, m.X_WBase);
-      auto pose = [&](int b) -> Eigen::Isometry3d {
-        if (b == thrown) return held_now ? X_WL[m.held->hand_link] * m.held->X_LH : model.scene_pose(b);
-        if (bodies[b].role == CollisionRole::kRobotLink) return X_WL[bodies[b].link];
-        return model.scene_pose(b);
-      };
+      const std::optional<Eigen::Isometry3d> X_WHeld =
+          held_now ? std::optional(X_WL[m.held->hand_link] * m.held->X_LH) : std::nullopt;
+      auto pose = [&](int b) { return model.BodyPose(b, X_WL, X_WHeld); };
       const int a = lowest_bound.body_a, b = lowest_bound.body_b;
       const BodyDistance d = model.Distance(a, pose(a), b, pose(b));
       ++report.distance_queries;
@@ -318,11 +314,7 @@ ClearanceEvent ConfigurationClearance(const CollisionModel& model, const RobotMo
   const std::vector<Eigen::Isometry3d> X_WL = ComputeLinkPoses(robot, q, X_WBase);
   const auto& bodies = model.bodies();
   const int thrown = model.thrown_body();
-  auto pose = [&](int b) -> Eigen::Isometry3d {
-    if (b == thrown) return query.X_WThrown ? *query.X_WThrown : model.scene_pose(b);
-    if (bodies[b].role == CollisionRole::kRobotLink) return X_WL[bodies[b].link];
-    return model.scene_pose(b);
-  };
+  auto pose = [&](int b) { return model.BodyPose(b, X_WL, query.X_WThrown); };
   ClearanceEvent best;
   // true: stop (a pair below stop_below_m).
   auto check = [&](int a, int b) {

@@ -252,6 +252,19 @@ double HeldBodyDistance(const Scene& scene, const Eigen::Vector3d& p_H) {
   return std::max(torus_m, std::abs(p_H.z()) - h_m);
 }
 
+// The arm's knots from t_s on, without gripper commands or phases: the follow-through alone.
+std::vector<TrajectoryKnot> KnotsFrom(const std::vector<TrajectoryKnot>& knots, double t_s) {
+  std::vector<TrajectoryKnot> tail;
+  for (const TrajectoryKnot& k : knots) {
+    if (k.t_s >= t_s - 1e-12) {
+      tail.push_back(k);
+      tail.back().gripper_width_m = std::numeric_limits<double>::quiet_NaN();
+      tail.back().phase.clear();
+    }
+  }
+  return tail;
+}
+
 // The smallest distance between the flying body (the release state's discrete flight, spinning
 // as released) and the hand and fingers (their boxes, sampled at corners, edge and face centres),
 // from kClearanceStart_s to kClearanceWindow_s after the release, with the fingers opening at the world's open speed
@@ -260,14 +273,7 @@ double FollowThroughClearance(const RobotModel& robot, const Scene& scene, const
                               const ThrowPlan& throw_plan, const std::vector<std::string>& joint_names,
                               const std::vector<int>& arm, const std::vector<TrajectoryKnot>& knots,
                               double t_release_s, const TossPlanOptions& options) {
-  std::vector<TrajectoryKnot> tail;
-  for (const TrajectoryKnot& k : knots) {
-    if (k.t_s >= t_release_s - 1e-12) {
-      tail.push_back(k);
-      tail.back().gripper_width_m = std::numeric_limits<double>::quiet_NaN();
-      tail.back().phase.clear();
-    }
-  }
+  const std::vector<TrajectoryKnot> tail = KnotsFrom(knots, t_release_s);
   if (tail.size() < 2) return std::numeric_limits<double>::infinity();
   const JointTrajectory traj(robot, joint_names, tail);
   // The hand link and the finger links with their box shapes.
@@ -599,14 +605,7 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
     const double ring_floor_m = 0.0;
     for (size_t i : order) {
       if (tried[i].ring_clearance_m < ring_floor_m) break;
-      std::vector<TrajectoryKnot> tail;
-      for (const TrajectoryKnot& k : tried[i].knots.knots()) {
-        if (k.t_s >= plan.release_time_s - 1e-12) {
-          tail.push_back(k);
-          tail.back().gripper_width_m = std::numeric_limits<double>::quiet_NaN();
-          tail.back().phase.clear();
-        }
-      }
+      const std::vector<TrajectoryKnot> tail = KnotsFrom(tried[i].knots.knots(), plan.release_time_s);
       if (tail.size() < 2) break;
       const JointTrajectory traj(robot, plan.joint_names, tail);
       MotionToCheck m;

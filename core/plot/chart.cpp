@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "core/text/file_write.h"
 #include "core/text/number_text.h"
+#include "core/text/markup_escape.h"
 
 namespace ringtoss::plot {
 
@@ -29,20 +30,6 @@ constexpr double kLegendRow = 16.0;
 constexpr double kLegendSwatch = 22.0;
 
 std::string Px(double v) { return FixedText(v, 2); }
-
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 const char* DashArray(Dash dash) {
   switch (dash) {
@@ -236,7 +223,7 @@ class SvgWriter {
   void Text(double x, double y, const std::string& text, double size, const char* anchor,
             const std::string& colour = "#000000", const std::string& extra = "") {
     out << "<text x=\"" << Px(x) << "\" y=\"" << Px(y) << "\" font-size=\"" << Px(size) << "\" text-anchor=\""
-        << anchor << "\" fill=\"" << colour << "\"" << extra << ">" << Escape(text) << "</text>\n";
+        << anchor << "\" fill=\"" << colour << "\"" << extra << ">" << EscapeMarkup(text) << "</text>\n";
   }
 };
 

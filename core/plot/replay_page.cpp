@@ -1,6 +1,7 @@
 #include "core/plot/replay_page.h"
 
 #include "core/errors.h"
+#include "core/text/markup_escape.h"
 
 namespace ringtoss::plot {
 namespace {
@@ -520,20 +521,6 @@ const char* const kCode = R"RTPAGE(;
 </html>
 )RTPAGE";
 
-std::string EscapeHtml(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 std::string ReplayPageHtml(const std::string& title, const std::string& three_js, const std::string& data_json) {
@@ -544,7 +531,7 @@ std::string ReplayPageHtml(const std::string& title, const std::string& three_js
   std::string html;
   html.reserve(three_js.size() + data_json.size() + 32 * 1024);
   html += kHead;
-  html += EscapeHtml(title);
+  html += EscapeMarkup(title);
   html += kStyleAndBody;
   html += three_js;
   html += kDataStart;

@@ -155,11 +155,9 @@ int Main() {
     for (int j = 0; j < traj.num_joints(); ++j) q(traj.q_indices()[j]) = s.q(j);
     const auto X_WL = ComputeLinkPoses(robot, q, scene.robot.X_WBase);
     const bool held = t >= motion.held->attached_s && t < motion.held->release_s;
-    auto pose = [&](int b) -> Eigen::Isometry3d {
-      if (b == m.thrown_body()) return held ? X_WL[motion.held->hand_link] * motion.held->X_LH : m.scene_pose(b);
-      if (m.bodies()[b].role == CollisionRole::kRobotLink) return X_WL[m.bodies()[b].link];
-      return m.scene_pose(b);
-    };
+    const std::optional<Eigen::Isometry3d> X_WHeld =
+        held ? std::optional(X_WL[motion.held->hand_link] * motion.held->X_LH) : std::nullopt;
+    auto pose = [&](int b) { return m.BodyPose(b, X_WL, X_WHeld); };
     const auto& rb = m.robot_bodies();
     for (size_t x = 0; x < rb.size(); ++x) {
       for (int st : m.static_bodies()) {
