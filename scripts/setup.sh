@@ -19,6 +19,7 @@ packages=(
   libjs-three                 # three.js, inlined into the page by `export replay`
   chromium nodejs             # the browser tests open that page in headless Chromium (tests/browser)
   clang libclang-rt-14-dev    # scripts/sanitize.sh (ASan + UBSan) and the fuzz targets
+  parallel                    # trials in shards across cores and machines (README; tests/cli/shards_check.sh)
 )
 
 missing=()

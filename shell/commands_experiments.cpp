@@ -1,4 +1,5 @@
-// sweep, trials: many tosses, each in its own world, in parallel (core/experiments), as tables.
+// sweep, trials, merge: many tosses, each in its own world, in parallel (core/experiments), as tables
+// or as data (JSON Lines files, JSON summaries).
 // Long work: progress on a terminal, Ctrl-C prints what finished (shell/long_work.h).
 
 #include <cmath>
@@ -9,6 +10,8 @@
 #include "core/errors.h"
 #include "core/experiments/sweep.h"
 #include "core/experiments/trials.h"
+#include "core/experiments/trials_jsonl.h"
+#include "core/text/json_write.h"
 #include "shell/commands.h"
 #include "shell/format.h"
 #include "shell/long_work.h"
@@ -129,6 +132,39 @@ void SweepCommand(CommandContext& c) {
     interrupted = work.interrupted() && result.completed() < values.size();
   }
   session.sweep = result;
+  if (c.args.has("--jsonl") || c.args.flag("--json")) {
+    // One trial object per value, with the parameter and its value (a number, or a profile's name).
+    std::vector<std::string> lines;
+    for (std::size_t i = 0; i < result.points.size(); ++i) {
+      const SweepPoint& point = result.points[i];
+      if (!point.done) continue;
+      Scene scene = state.scene();
+      TossTrialSetup point_setup = setup;
+      ApplySweepValue(parameter, point.value, scene, point_setup);
+      const Eigen::Vector3d p_WTarget = TargetPosition(scene);
+      const TrialRecord record{.offset = OffsetFromBase(scene, p_WTarget), .done = true, .result = point.result};
+      const std::string value = point.value.profile ? JsonQuote(SweepValueText(parameter, point.value))
+                                                    : JsonNumber(point.value.number);
+      lines.push_back(TrialJson(i, record, p_WTarget, ", \"parameter\": " + JsonQuote(info.name) + ", \"value\": " + value));
+    }
+    const std::string head = std::string("{\"type\": \"sweep\", \"parameter\": ") + JsonQuote(info.name) +
+                             ", \"unit\": " + JsonQuote(info.unit) + ", \"values\": " + std::to_string(values.size()) +
+                             ", \"grasp\": " + (setup.execution.ideal_grasp ? "\"ideal\"" : "\"real\"") +
+                             ", \"game\": " + JsonQuote(GameName(state.scene().game)) +
+                             ", \"scene\": " + JsonQuote(state.scene().source_path.string());
+    if (c.args.has("--jsonl")) {
+      std::string text = head + "}\n";
+      for (const std::string& line : lines) text += line + "\n";
+      session.WriteOutputFile(c.args.word("--jsonl"), text, "the sweep file");
+    }
+    if (c.args.flag("--json")) {
+      std::string text = head + ", \"points\": [";
+      for (std::size_t i = 0; i < lines.size(); ++i) text += (i ? ", " : "") + lines[i];
+      session.out << text << "]}\n";
+      if (interrupted) ReportInterrupt(session, "sweep", result.completed(), values.size());
+      return;
+    }
+  }
 
   std::ostream& out = session.out;
   out << "sweep.parameter: " << info.name << (*info.unit ? std::string(" (") + info.unit + ")" : std::string()) << "\n"
@@ -149,47 +185,17 @@ void SweepCommand(CommandContext& c) {
   if (interrupted) ReportInterrupt(session, "sweep", result.completed(), values.size());
 }
 
-void TrialsCommand(CommandContext& c) {
-  Session& session = c.session;
-  const SceneState& state = session.RequireScene();
-  const long long n = c.args.integer("N");
-  if (n < 1 || n > kMaxTrials) throw InputError("N must be 1.." + std::to_string(kMaxTrials) + ", got " + std::to_string(n));
-  std::uint64_t seed = kDefaultTrialSeed;
-  if (c.args.has("--seed")) {
-    const long long s = c.args.integer("--seed");
-    if (s < 0) throw InputError("--seed must be >= 0, got " + std::to_string(s));
-    seed = static_cast<std::uint64_t>(s);
-  }
-  TrialBand band = DefaultTrialBand();
-  if (c.args.has("--min-distance")) band.min_distance_m = c.args.number("--min-distance");
-  if (c.args.has("--max-distance")) band.max_distance_m = c.args.number("--max-distance");
-  if (c.args.has("--min-azimuth")) band.min_azimuth_rad = c.args.number("--min-azimuth") / kDegPerRad;
-  if (c.args.has("--max-azimuth")) band.max_azimuth_rad = c.args.number("--max-azimuth") / kDegPerRad;
-  CheckTrialBand(band);
-  const TossTrialSetup setup = SetupFromArgs(session, c.args);
-  const unsigned threads = ThreadsFromArgs(c.args);
-  const Game game = state.scene().game;
-
-  TrialsResult result;
-  bool interrupted = false;
-  {
-    LongWork work(session, "trials");
-    work.set_threads(threads);
-    result = RunTrials(state.scene(), state.robot(), state.q(), setup, static_cast<std::size_t>(n), seed, band,
-                       work.control());
-    interrupted = work.interrupted() && result.cancelled;
-  }
-  session.trials = result;
-  const TrialsSummary s = Summarize(result);
-
-  std::ostream& out = session.out;
-  out << "trials: " << n << "\n"
-      << "trials.seed: " << seed << "\n"
+// The header lines, the table, the summary: the same for a run, a resumed run and a merge.
+void PrintTrials(std::ostream& out, const TrialsRun& run, Game game, const TrialsResult& result,
+                 const TrialsSummary& s) {
+  const TrialBand& band = run.band;
+  out << "trials: " << run.count << "\n"
+      << "trials.seed: " << run.seed << "\n"
       << "trials.target: " << TargetObjectName(game) << "\n"
       << "trials.band: distance " << Fixed(band.min_distance_m, 3) << " .. " << Fixed(band.max_distance_m, 3)
       << " m, azimuth " << Fixed(band.min_azimuth_rad * kDegPerRad, 3) << " .. "
       << Fixed(band.max_azimuth_rad * kDegPerRad, 3) << " deg\n"
-      << "trials.grasp: " << (setup.execution.ideal_grasp ? "ideal" : "real") << "\n";
+      << "trials.grasp: " << (run.ideal_grasp ? "ideal" : "real") << "\n";
   Table table;
   table.header = TrialHeader(game);
   table.header.insert(table.header.begin(), {"trial", "distance_m", "azimuth_deg"});
@@ -233,7 +239,141 @@ void TrialsCommand(CommandContext& c) {
       out << bin.str() << "\n";
     }
   }
+}
+
+// The summary as one JSON object (numbers to the bit; null where nothing landed).
+void PrintTrialsJson(std::ostream& out, const TrialsRun& run, const TrialsSummary& s) {
+  std::string histogram = "[";
+  const std::vector<double>& edges = LandingHistogramEdges_m();
+  for (std::size_t b = 0; b < s.histogram.size(); ++b) {
+    histogram += std::string(b ? ", " : "") + "{\"below_m\": " + (b < edges.size() ? JsonNumber(edges[b]) : "null") +
+                 ", \"count\": " + std::to_string(s.histogram[b]) + "}";
+  }
+  histogram += "]";
+  const auto landed = [&](double v) { return s.landed > 0 ? JsonNumber(v) : std::string("null"); };
+  out << "{\"run\": " << TrialsRunJson(run) << ", \"done\": " << s.done << ", \"successes\": " << s.successes
+      << ", \"success_rate\": " << JsonNumber(s.success_rate) << ", \"success_rate_ci95\": ["
+      << JsonNumber(s.interval.lo) << ", " << JsonNumber(s.interval.hi) << "], \"misses\": " << s.misses
+      << ", \"robot_scene_contacts\": " << s.robot_scene_contacts
+      << ", \"robot_self_contacts\": " << s.robot_self_contacts << ", \"plan_failures\": " << s.plan_failures
+      << ", \"simulation_failures\": " << s.simulation_failures << ", \"landing_error\": {\"landed\": " << s.landed
+      << ", \"median_m\": " << landed(s.median_m) << ", \"mean_m\": " << landed(s.mean_m)
+      << ", \"p90_m\": " << landed(s.p90_m) << ", \"max_m\": " << landed(s.max_m) << ", \"histogram\": " << histogram
+      << "}}\n";
+}
+
+Game GameFromName(const std::string& name, const std::string& where) {
+  for (Game g : {Game::kRingOverPeg, Game::kPegIntoRing}) {
+    if (name == GameName(g)) return g;
+  }
+  throw InputError(where, "unknown game \"" + name + "\"");
+}
+
+// "--shard I/K".
+TrialShard ParseShard(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  auto whole = [&](const std::string& part) -> std::size_t {
+    if (part.empty() || part.size() > 6 || part.find_first_not_of("0123456789") != std::string::npos) {
+      throw InputError("--shard must be I/K (0 <= I < K), got '" + text + "'");
+    }
+    return static_cast<std::size_t>(std::stoul(part));
+  };
+  if (slash == std::string::npos) throw InputError("--shard must be I/K (0 <= I < K), got '" + text + "'");
+  TrialShard shard{whole(text.substr(0, slash)), whole(text.substr(slash + 1))};
+  CheckTrialShard(shard);
+  return shard;
+}
+
+void TrialsCommand(CommandContext& c) {
+  Session& session = c.session;
+  const SceneState& state = session.RequireScene();
+  const long long n = c.args.integer("N");
+  if (n < 1 || n > kMaxTrials) throw InputError("N must be 1.." + std::to_string(kMaxTrials) + ", got " + std::to_string(n));
+  std::uint64_t seed = kDefaultTrialSeed;
+  if (c.args.has("--seed")) {
+    const long long s = c.args.integer("--seed");
+    if (s < 0 || static_cast<std::uint64_t>(s) > kMaxTrialSeed) {
+      throw InputError("--seed must be 0.." + std::to_string(kMaxTrialSeed) + ", got " + std::to_string(s));
+    }
+    seed = static_cast<std::uint64_t>(s);
+  }
+  TrialBand band = DefaultTrialBand();
+  if (c.args.has("--min-distance")) band.min_distance_m = c.args.number("--min-distance");
+  if (c.args.has("--max-distance")) band.max_distance_m = c.args.number("--max-distance");
+  if (c.args.has("--min-azimuth")) band.min_azimuth_rad = c.args.number("--min-azimuth") / kDegPerRad;
+  if (c.args.has("--max-azimuth")) band.max_azimuth_rad = c.args.number("--max-azimuth") / kDegPerRad;
+  CheckTrialBand(band);
+  TrialsRunOptions options;
+  if (c.args.has("--shard")) options.shard = ParseShard(c.args.word("--shard"));
+  if (c.args.has("--jsonl") && c.args.has("--resume")) {
+    throw InputError("--resume FILE appends to FILE: give it without --jsonl");
+  }
+  const TossTrialSetup setup = SetupFromArgs(session, c.args);
+  const unsigned threads = ThreadsFromArgs(c.args);
+  const Game game = state.scene().game;
+  const TrialsRun run{.count = static_cast<std::size_t>(n),
+                      .seed = seed,
+                      .band = band,
+                      .ideal_grasp = setup.execution.ideal_grasp,
+                      .game = GameName(game),
+                      .scene = state.scene().source_path.string(),
+                      .setup_fingerprint = TrialsSetupFingerprint(state.scene(), setup)};
+
+  // The results file, and (resume) what it already holds; checked before any trial runs.
+  std::optional<TrialsFile> resumed;
+  std::optional<TrialsFileAppender> file;
+  if (c.args.has("--resume")) {
+    const std::filesystem::path path = session.ResolvePath(c.args.word("--resume"));
+    resumed = ReadTrialsFile(path);
+    file.emplace(path, run, &*resumed);
+    options.known = {};
+    for (const auto& [index, record] : resumed->trials) options.known.emplace(index, record.result);
+  } else if (c.args.has("--jsonl")) {
+    file.emplace(session.ResolvePath(c.args.word("--jsonl")), run, nullptr);
+  }
+  if (file) {
+    options.on_trial_done = [&](std::size_t index, const TrialRecord& record) {
+      Scene moved = state.scene();
+      MoveTarget(moved, record.offset);
+      file->Append(TrialJson(index, record, TargetPosition(moved)));
+    };
+  }
+
+  TrialsResult result;
+  bool interrupted = false;
+  {
+    LongWork work(session, "trials");
+    work.set_threads(threads);
+    result = RunTrials(state.scene(), state.robot(), state.q(), setup, static_cast<std::size_t>(n), seed, band,
+                       work.control(), options);
+    interrupted = work.interrupted() && result.cancelled;
+  }
+  session.trials = result;
+  const TrialsSummary s = Summarize(result);
+  if (c.args.flag("--json")) {
+    PrintTrialsJson(session.out, run, s);
+  } else {
+    PrintTrials(session.out, run, game, result, s);
+  }
   if (interrupted) ReportInterrupt(session, "trials", s.done, static_cast<std::size_t>(n));
+}
+
+void MergeCommand(CommandContext& c) {
+  Session& session = c.session;
+  std::vector<TrialsFile> files;
+  for (const std::string& word : c.args.words("FILE")) files.push_back(ReadTrialsFile(session.ResolvePath(word)));
+  const TrialsResult result = MergeTrialsFiles(files);
+  const TrialsRun& run = files.front().run;
+  const Game game = GameFromName(run.game, files.front().path.string());
+  const TrialsSummary s = Summarize(result);
+  if (c.args.flag("--json")) {
+    PrintTrialsJson(session.out, run, s);
+  } else {
+    PrintTrials(session.out, run, game, result, s);
+  }
+  if (s.done < run.count) {
+    session.out << "warning: " << run.count - s.done << " of the run's " << run.count << " trials are in none of the files\n";
+  }
 }
 
 std::string SweepParameterHelp() {
@@ -261,6 +401,8 @@ void RegisterExperimentCommands(CommandTable& table) {
              .options = [] {
                std::vector<OptionSpec> o = ExperimentOptionSpecs();
                o.push_back({.name = "--steps", .kind = ArgKind::kInteger, .value_name = "N"});
+               o.push_back({.name = "--jsonl", .kind = ArgKind::kPath, .value_name = "FILE"});
+               o.push_back({.name = "--json", .takes_value = false});
                return o;
              }(),
              .summary = "toss once per value of a parameter: landing error, on target and slip per value",
@@ -271,6 +413,9 @@ void RegisterExperimentCommands(CommandTable& table) {
                                  "landing error, over_peg (in_ring in game peg_into_ring), max_slip_m and its turn\n"
                                  "(as 'report'), whether the robot touched the thrown object after the release, the\n"
                                  "throw's constant joint acceleration, and why it missed (or the plan's error).\n"
+                                 "--jsonl FILE also writes the sweep, then one JSON object per value (as 'trials\n"
+                                 "--jsonl' writes a trial, with parameter and value); --json prints them as one\n"
+                                 "JSON object instead of the table.\n"
                                  "Parameters:\n") +
                      SweepParameterHelp() + kExperimentOptionsHelp + kPlanOptionsHelp +
                      "\nCtrl-C stops after the running values and prints the rows done.",
@@ -284,6 +429,10 @@ void RegisterExperimentCommands(CommandTable& table) {
                o.push_back({.name = "--max-distance", .kind = ArgKind::kNumber, .value_name = "M"});
                o.push_back({.name = "--min-azimuth", .kind = ArgKind::kNumber, .value_name = "DEG"});
                o.push_back({.name = "--max-azimuth", .kind = ArgKind::kNumber, .value_name = "DEG"});
+               o.push_back({.name = "--jsonl", .kind = ArgKind::kPath, .value_name = "FILE"});
+               o.push_back({.name = "--resume", .kind = ArgKind::kPath, .value_name = "FILE"});
+               o.push_back({.name = "--shard", .kind = ArgKind::kWord, .value_name = "I/K"});
+               o.push_back({.name = "--json", .takes_value = false});
                return o;
              }(),
              .summary = "N tosses with the target placed at random: success rate (95 % interval), landing errors",
@@ -292,14 +441,32 @@ void RegisterExperimentCommands(CommandTable& table) {
                                  "once each: a row per trial (as 'sweep'), then the success rate with its 95 % Wilson\n"
                                  "interval, misses and plan failures apart, and the landing errors' median, mean,\n"
                                  "p90 (nearest rank), max and histogram over the trials that came down through the\n"
-                                 "goal's height. --seed S (default 1) seeds the std::mt19937_64 that draws the\n"
-                                 "scenes: the same seed, the same scenes and numbers. The band: --min-distance M\n"
+                                 "goal's height. --seed S (0 .. 2^53, default 1) and the trial's number seed each\n"
+                                 "trial's own std::mt19937_64: the same seed, the same scenes and numbers, whichever\n"
+                                 "trials run where. The band: --min-distance M\n"
                                  "--max-distance M (default 0.66 .. 0.75) and --min-azimuth DEG --max-azimuth DEG\n"
                                  "(from world x towards y about the base; default 30 .. 330), where the default\n"
-                                 "planner reaches on the default scene (README, Experiments).\n") +
+                                 "planner reaches on the default scene (README, Experiments).\n"
+                                 "As data: --jsonl FILE writes the run, then one JSON object per trial as it ends\n"
+                                 "(its target, status, every report key, miss_code and miss_reason; docs/trials-jsonl.md);\n"
+                                 "--json prints the summary as one JSON object instead of the table. Across processes\n"
+                                 "or machines: --shard I/K runs only the trials whose number minus 1 is I mod K\n"
+                                 "(0 <= I < K), 'merge' adds the shards' files up; --resume FILE runs the trials FILE\n"
+                                 "lacks and appends them to it (after a kill; give the run's other options again).\n") +
                      kExperimentOptionsHelp + kPlanOptionsHelp +
-                     "\nCtrl-C stops after the running trials and prints the rows and figures of those done.",
+                     "\nCtrl-C stops after the running trials and prints the rows and figures of those done\n"
+                     "(their lines are in the --jsonl file; --resume goes on).",
              .handler = TrialsCommand});
+  table.Add({.name = "merge",
+             .args = {{.name = "FILE", .kind = ArgKind::kPath, .repeated = true}},
+             .options = {{.name = "--json", .takes_value = false}},
+             .summary = "the trials files of one run's shards as one: the table and summary 'trials' prints",
+             .help = "Reads the JSON Lines files that 'trials --jsonl' (or --resume) wrote, one per shard,\n"
+                     "checks they hold the same run (trials, seed, band, grasp, scene and setup), and prints\n"
+                     "what one 'trials' process running them all prints, byte for byte (--json: its JSON\n"
+                     "summary). A trial in two files must be the same in both; trials in none are left out\n"
+                     "(and counted in a warning). No scene is needed.",
+             .handler = MergeCommand});
 }
 
 }  // namespace ringtoss::shell

@@ -12,6 +12,7 @@
 #include "core/analysis/launch.h"
 #include "core/execution/miss_reason.h"
 #include "core/errors.h"
+#include "core/text/json_write.h"
 #include "core/text/quote_text.h"
 #include "core/math/pose.h"
 #include "shell/commands.h"
@@ -110,35 +111,30 @@ struct ReportEntry {
   std::string json_value;  // a JSON value
 };
 
-std::string JsonString(const std::string& s) {
-  std::ostringstream out;
-  out << '"';
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') out << '\\';
-    out << ch;
-  }
-  out << '"';
-  return out.str();
-}
-
 std::string JsonList(const Eigen::Vector3d& v) {
   std::ostringstream out;  // (a stream: GCC 12 warns falsely on "[" + std::string)
   out << "[" << Fixed(v.x()) << ", " << Fixed(v.y()) << ", " << Fixed(v.z()) << "]";
   return out.str();
 }
 
-std::string JsonNumber(double v) { return std::isfinite(v) ? Fixed(v) : "null"; }
+std::string JsonFixed(double v) { return std::isfinite(v) ? Fixed(v) : "null"; }
+
+// {"xyz_m": [x, y, z], "rpy_rad": [r, p, y]}: the pose PoseText prints, as arrays.
+std::string JsonPose(const Eigen::Isometry3d& X) {
+  return "{\"xyz_m\": " + JsonList(Eigen::Vector3d(X.translation())) + ", \"rpy_rad\": " +
+         JsonList(PrintableRpy(X.rotation())) + "}";
+}
 
 std::vector<ReportEntry> ReportEntries(const TossPlan& p, const ExecutionReport& r) {
   const ThrowPlan& t = p.throw_plan;
   const Eigen::Vector3d p_release = r.release_state.X_WB.translation();
   const bool peg_game = r.game == Game::kPegIntoRing;
-  const std::string miss = MissReason(p, r);
+  const Miss miss = ClassifyMiss(p, r);
   std::vector<ReportEntry> e;
-  auto num = [&](const std::string& k, double v) { e.push_back({k, FixedOrNone(v), JsonNumber(v)}); };
+  auto num = [&](const std::string& k, double v) { e.push_back({k, FixedOrNone(v), JsonFixed(v)}); };
   auto vec = [&](const std::string& k, const Eigen::Vector3d& v) { e.push_back({k, FixedList(v), JsonList(v)}); };
   auto yes = [&](const std::string& k, bool b) { e.push_back({k, b ? "yes" : "no", b ? "true" : "false"}); };
-  auto str = [&](const std::string& k, const std::string& s) { e.push_back({k, s, JsonString(s)}); };
+  auto str = [&](const std::string& k, const std::string& s) { e.push_back({k, s, JsonQuote(s)}); };
   // The ring game's report is the study's (no game key); the inverted one says which it is.
   if (peg_game) str("game", GameName(r.game));
   str("strategy", ThrowStrategyName(t.strategy));
@@ -177,10 +173,11 @@ std::vector<ReportEntry> ReportEntries(const TossPlan& p, const ExecutionReport&
                                         Fixed(rc.first_self_time_s) + " s");
   }
   yes("rested", r.rested);
-  str("final_pose", PoseText(r.final_state.X_WB));
+  e.push_back({"final_pose", PoseText(r.final_state.X_WB), JsonPose(r.final_state.X_WB)});
   str(peg_game ? "in_ring_reason" : "over_peg_reason", r.target_reason());
   yes("success", r.success());
-  str("miss_reason", miss.empty() ? "none" : miss);
+  str("miss_code", MissCodeName(miss.code));
+  str("miss_reason", miss.text.empty() ? "none" : miss.text);
   return e;
 }
 
@@ -192,7 +189,7 @@ void PrintReport(std::ostream& out, const TossPlan& p, const ExecutionReport& r,
   }
   out << "{";
   for (size_t i = 0; i < entries.size(); ++i) {
-    out << (i ? ", " : "") << JsonString(entries[i].key) << ": " << entries[i].json_value;
+    out << (i ? ", " : "") << JsonQuote(entries[i].key) << ": " << entries[i].json_value;
   }
   out << "}\n";
 }

@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "core/math/pose.h"
+#include "core/text/json_write.h"
 #include "core/text/number_text.h"
 
 namespace ringtoss {
@@ -56,15 +57,6 @@ std::string JoinLinks(const std::vector<std::string>& links) {
   std::string text;
   for (const auto& l : links) text += (text.empty() ? "" : "|") + l;
   return text;
-}
-
-std::string JsonString(const std::string& s) {
-  std::string out = "\"";
-  for (const char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
-  }
-  return out + "\"";
 }
 
 std::string JsonNumbers(const Eigen::VectorXd& v) {
@@ -174,24 +166,24 @@ std::string FormatRunLogJson(const RunLogInput& in, double every_s) {
   const std::string T = SceneBodyName(thrown);
   const ExecutionReport& r = in.report;
   std::string out = "{\n  \"format\": \"ringtoss run log (docs/run-log.md)\",\n";
-  out += "  \"scene\": " + JsonString(in.scene_name) + ",\n";
-  out += "  \"thrown\": " + JsonString(T) + ",\n";
+  out += "  \"scene\": " + JsonQuote(in.scene_name) + ",\n";
+  out += "  \"thrown\": " + JsonQuote(T) + ",\n";
   out += std::string("  \"ideal_grasp\": ") + (r.ideal_grasp ? "true" : "false") + ",\n";
   out += "  \"time_step_s\": " + ShortestText(in.recording.time_step_s) + ",\n";
   out += "  \"planned_release_time_s\": " + Num(in.plan.release_time_s) + ",\n";
   out += "  \"release_time_s\": " + (r.released ? Num(r.release_time_s) : std::string("null")) + ",\n";
   out += "  \"joint_names\": [";
   const auto names = in.robot.position_names();
-  for (std::size_t j = 0; j < names.size(); ++j) out += (j ? ", " : "") + JsonString(names[j]);
+  for (std::size_t j = 0; j < names.size(); ++j) out += (j ? ", " : "") + JsonQuote(names[j]);
   out += "],\n  \"steps\": [\n";
   for (std::size_t n = 0; n < picked.size(); ++n) {
     const RunStep& s = in.recording.steps[picked[n]];
     const Eigen::Vector3d p = s.thrown.X_WB.translation();
     const Eigen::Vector3d rpy = RpyFromRotation(s.thrown.X_WB.linear());
-    out += "    {\"t_s\": " + Num(s.t_s) + ", \"phase\": " + JsonString(PlanPhaseAt(in.plan, s.t_s)) +
+    out += "    {\"t_s\": " + Num(s.t_s) + ", \"phase\": " + JsonQuote(PlanPhaseAt(in.plan, s.t_s)) +
            ", \"q\": " + JsonNumbers(s.q) + ", \"qd\": " + JsonNumbers(s.qd) +
            ", \"effort\": " + JsonNumbers(s.effort) + ", \"gripper_width_m\": " + Num(s.gripper_width_m) +
-           ", \"gripper_force_N\": " + Num(s.gripper_force_N) + ", " + JsonString(T) +
+           ", \"gripper_force_N\": " + Num(s.gripper_force_N) + ", " + JsonQuote(T) +
            ": {\"xyz_m\": " + JsonNumbers(p) + ", \"rpy_rad\": " + JsonNumbers(rpy) +
            ", \"v_mps\": " + JsonNumbers(s.thrown.v_WB) + ", \"w_radps\": " + JsonNumbers(s.thrown.w_WB) +
            "}, \"contacts\": {";
@@ -199,9 +191,9 @@ std::string FormatRunLogJson(const RunLogInput& in, double every_s) {
         {"robot_scene", Pair::kRobotScene}, {"robot_" + T, Pair::kRobotThrown}, {T + "_scene", Pair::kThrownScene}};
     for (std::size_t g = 0; g < 3; ++g) {
       const ContactSummary c = Summarize(s, in.robot, thrown, groups[g].second);
-      out += (g ? ", " : "") + JsonString(groups[g].first) + ": {\"count\": " + std::to_string(c.count) +
+      out += (g ? ", " : "") + JsonQuote(groups[g].first) + ": {\"count\": " + std::to_string(c.count) +
              ", \"force_N\": " + Num(c.force_N) + ", \"links\": [";
-      for (std::size_t k = 0; k < c.links.size(); ++k) out += (k ? ", " : "") + JsonString(c.links[k]);
+      for (std::size_t k = 0; k < c.links.size(); ++k) out += (k ? ", " : "") + JsonQuote(c.links[k]);
       out += "]}";
     }
     out += "}}" + std::string(n + 1 < picked.size() ? ",\n" : "\n");

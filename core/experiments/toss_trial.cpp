@@ -4,6 +4,7 @@
 
 #include "core/errors.h"
 #include "core/execution/miss_reason.h"
+#include "core/math/pose.h"
 
 namespace ringtoss {
 
@@ -30,7 +31,12 @@ TossTrialResult RunTossTrial(const Scene& scene, const RobotModel& robot, const 
     result.error = e.what();
     return result;
   }
+  result.strategy = ThrowStrategyName(plan.throw_plan.strategy);
+  result.grasp_style = GraspStyleName(plan.throw_plan.grasp_style);
   result.planned_landing_error_m = plan.predicted.landing_error_m;
+  result.planned_release_time_s = plan.release_time_s;
+  result.planned_release_position_m = plan.throw_plan.X_WHeld_release.translation();
+  result.planned_release_velocity_mps = plan.throw_plan.v_release_W;
   result.min_clearance_m = plan.clearance.min.distance_m;
   if (plan.throw_plan.circle) {
     result.throw_joint_acceleration_rad_s2 = std::abs(plan.throw_plan.circle->joint_acceleration_rad_s2);
@@ -40,6 +46,11 @@ TossTrialResult RunTossTrial(const Scene& scene, const RobotModel& robot, const 
     const std::unique_ptr<PhysicsWorld> world = BuildWorld(scene, robot, q_start, setup.world);
     if (setup.gripper_force_N) world->SetGripperForceLimit(*setup.gripper_force_N);
     const ExecutionReport report = ExecuteTossPlan(*world, scene, robot, plan, setup.execution);
+    result.released = report.released;
+    result.release_time_s = report.release_time_s;
+    result.release_position_m = report.release_state.X_WB.translation();
+    result.release_velocity_mps = report.release_state.v_WB;
+    if (report.crossing) result.landing_point_m = report.crossing->p_W;
     result.landing_error_m = report.landing_error_m;
     result.on_target = report.on_target();
     result.success = report.success();
@@ -50,7 +61,13 @@ TossTrialResult RunTossTrial(const Scene& scene, const RobotModel& robot, const 
     result.max_slip_rotation_rad = report.max_slip_rotation_rad;
     result.robot_touched_after_release = report.robot_touched_after_release;
     result.dropped_early = report.dropped_early;
-    result.miss_reason = MissReason(plan, report);
+    result.rested = report.rested;
+    result.final_position_m = report.final_state.X_WB.translation();
+    result.final_rpy_rad = RpyFromRotation(report.final_state.X_WB.rotation());
+    result.target_reason = report.target_reason();
+    Miss miss = ClassifyMiss(plan, report);
+    result.miss_code = miss.code;
+    result.miss_reason = std::move(miss.text);
   } catch (const SimulationError& e) {
     result.status = TrialStatus::kSimulationFailed;
     result.error = e.what();

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <atomic>
+#include <mutex>
 #include <random>
 
 #include "core/errors.h"
@@ -41,25 +43,47 @@ void CheckTrialBand(const TrialBand& b) {
   }
 }
 
-std::vector<BaseOffset> DrawTrialOffsets(const TrialBand& band, std::uint64_t seed, std::size_t n) {
-  std::mt19937_64 generator(seed);
-  std::vector<BaseOffset> offsets;
-  offsets.reserve(n);
+std::mt19937_64 TrialGenerator(std::uint64_t seed, std::size_t index) {
+  // SplitMix64 (Steele, Lea & Flood 2014) of the pair: nearby seeds and indices give unrelated
+  // streams, which consecutive raw seeds to mt19937_64 would not guarantee.
+  auto mix = [](std::uint64_t z) {
+    z += 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  };
+  return std::mt19937_64(mix(mix(seed) ^ static_cast<std::uint64_t>(index)));
+}
+
+BaseOffset DrawTrialOffset(const TrialBand& band, std::uint64_t seed, std::size_t index) {
+  std::mt19937_64 generator = TrialGenerator(seed, index);
   const double r2_lo = band.min_distance_m * band.min_distance_m;
   const double r2_hi = band.max_distance_m * band.max_distance_m;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double u_r = Unit(generator);  // drawn in this order: distance, then azimuth
-    const double u_a = Unit(generator);
-    offsets.push_back({std::sqrt(r2_lo + u_r * (r2_hi - r2_lo)),
-                       band.min_azimuth_rad + u_a * (band.max_azimuth_rad - band.min_azimuth_rad)});
-  }
+  const double u_r = Unit(generator);  // drawn in this order: distance, then azimuth
+  const double u_a = Unit(generator);
+  return {std::sqrt(r2_lo + u_r * (r2_hi - r2_lo)),
+          band.min_azimuth_rad + u_a * (band.max_azimuth_rad - band.min_azimuth_rad)};
+}
+
+std::vector<BaseOffset> DrawTrialOffsets(const TrialBand& band, std::uint64_t seed, std::size_t n) {
+  std::vector<BaseOffset> offsets;
+  offsets.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) offsets.push_back(DrawTrialOffset(band, seed, i));
   return offsets;
+}
+
+void CheckTrialShard(const TrialShard& shard) {
+  if (shard.count < 1 || shard.count > static_cast<std::size_t>(kMaxTrials) || shard.index >= shard.count) {
+    throw InputError("a shard must be I/K with 0 <= I < K <= " + std::to_string(kMaxTrials) + ", got " +
+                     std::to_string(shard.index) + "/" + std::to_string(shard.count));
+  }
 }
 
 TrialsResult RunTrials(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
                        const TossTrialSetup& setup, std::size_t count, std::uint64_t seed, const TrialBand& band,
-                       const WorkControl& control) {
+                       const WorkControl& control, const TrialsRunOptions& options) {
   CheckTrialBand(band);
+  CheckTrialShard(options.shard);
   if (count == 0 || count > static_cast<std::size_t>(kMaxTrials)) {
     throw InputError("the number of trials must be 1.." + std::to_string(kMaxTrials) + ", got " + std::to_string(count));
   }
@@ -69,18 +93,44 @@ TrialsResult RunTrials(const Scene& scene, const RobotModel& robot, const Eigen:
   result.ideal_grasp = setup.execution.ideal_grasp;
   const std::vector<BaseOffset> offsets = DrawTrialOffsets(band, seed, count);
   result.trials.resize(count);
-  for (std::size_t i = 0; i < count; ++i) result.trials[i].offset = offsets[i];
+  std::vector<std::size_t> to_run;  // the trials this call runs, in index order
+  for (std::size_t i = 0; i < count; ++i) {
+    result.trials[i].offset = offsets[i];
+    if (const auto known = options.known.find(i); known != options.known.end()) {
+      result.trials[i].result = known->second;
+      result.trials[i].done = true;
+    } else if (options.shard.Has(i)) {
+      to_run.push_back(i);
+    }
+  }
+  std::mutex done_mutex;
+  std::atomic<bool> stop{false};  // on_trial_done threw: start no more trials
+  std::vector<char> ran(to_run.size(), 0);
   const ParallelOutcome outcome = ParallelFor(
-      count,
-      [&](std::size_t i) {
+      to_run.size(),
+      [&](std::size_t k) {
+        if (stop.load()) return;
+        const std::size_t i = to_run[k];
         Scene trial_scene = scene;
         MoveTarget(trial_scene, offsets[i]);
-        result.trials[i].result = RunTossTrial(trial_scene, robot, q_start, setup);
+        TrialRecord& record = result.trials[i];
+        record.result = RunTossTrial(trial_scene, robot, q_start, setup);
+        record.done = true;
+        ran[k] = 1;
+        if (options.on_trial_done) {
+          const std::lock_guard lock(done_mutex);
+          try {
+            options.on_trial_done(i, record);
+          } catch (...) {
+            stop.store(true);
+            throw;
+          }
+        }
       },
       control);
-  for (std::size_t i = 0; i < count; ++i) {
-    if (outcome.errors[i]) std::rethrow_exception(outcome.errors[i]);
-    result.trials[i].done = outcome.done[i] != 0;
+  for (std::size_t k = 0; k < to_run.size(); ++k) {
+    if (outcome.errors[k]) std::rethrow_exception(outcome.errors[k]);
+    result.trials[to_run[k]].done = ran[k] != 0 && outcome.done[k] != 0;
   }
   result.cancelled = outcome.cancelled;
   return result;

@@ -1,12 +1,15 @@
 #pragma once
 // Trials over random scenes: the target (the peg, or the ring in peg_into_ring) placed uniformly
 // at random in a band around the robot base, one toss each, in parallel; the success rate with a
-// 95 % Wilson interval and the landing errors' distribution. The scenes come from one seeded
-// std::mt19937_64 drawn in trial order before any runs, so the numbers do not depend on the
-// thread count.
+// 95 % Wilson interval and the landing errors' distribution. Each trial draws from a random
+// stream of its own, seeded from the run's seed and the trial's index, so a trial's scene does not
+// depend on the thread count, on which other trials run (shards) or on their order.
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
+#include <map>
+#include <random>
 #include <vector>
 
 #include "core/experiments/parallel_work.h"
@@ -31,8 +34,21 @@ void CheckTrialBand(const TrialBand& band);
 inline constexpr std::uint64_t kDefaultTrialSeed = 1;
 inline constexpr long long kMaxTrials = 100000;
 
-// The n target offsets the seed gives (the first n of any longer run with the same seed).
+// Trial `index`'s own generator: std::mt19937_64 seeded with SplitMix64 of the seed and the index.
+std::mt19937_64 TrialGenerator(std::uint64_t seed, std::size_t index);
+// Trial `index`'s target offset (its stream's first two draws: distance, then azimuth).
+BaseOffset DrawTrialOffset(const TrialBand& band, std::uint64_t seed, std::size_t index);
+// The first n (the first n of any longer run with the same seed).
 std::vector<BaseOffset> DrawTrialOffsets(const TrialBand& band, std::uint64_t seed, std::size_t n);
+
+// Which trials of a run one process does: those whose 0-based index i has i mod count == index.
+struct TrialShard {
+  std::size_t index = 0;
+  std::size_t count = 1;
+  bool Has(std::size_t trial_index) const { return trial_index % count == index; }
+};
+// Throws InputError unless 1 <= count <= kMaxTrials and index < count.
+void CheckTrialShard(const TrialShard& shard);
 
 struct TrialRecord {
   BaseOffset offset;
@@ -48,9 +64,21 @@ struct TrialsResult {
   bool cancelled = false;
 };
 
+struct TrialsRunOptions {
+  TrialShard shard;
+  // Results already known (0-based index -> result, e.g. from a file being resumed): taken as
+  // done, not run again. Their offsets are drawn as for the others.
+  std::map<std::size_t, TossTrialResult> known;
+  // Called once per trial that ran to the end, as it ends, one call at a time (under a lock:
+  // it needs no locking of its own). What it throws stops the run and is rethrown.
+  std::function<void(std::size_t index, const TrialRecord& record)> on_trial_done;
+};
+
+// Runs trials 0..count-1 that the shard has and that are not known; the result holds all count
+// records, done for those that ran or were known.
 TrialsResult RunTrials(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
                        const TossTrialSetup& setup, std::size_t count, std::uint64_t seed, const TrialBand& band,
-                       const WorkControl& control = {});
+                       const WorkControl& control = {}, const TrialsRunOptions& options = {});
 
 // The Wilson score interval for k successes in n trials at normal quantile z (1.96: 95 %).
 struct Interval {
