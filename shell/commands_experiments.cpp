@@ -323,11 +323,14 @@ void TrialsCommand(CommandContext& c) {
   std::optional<TrialsFile> resumed;
   std::optional<TrialsFileAppender> file;
   if (c.args.has("--resume")) {
+    // A file that is not there yet is started (a Slurm task's first run and its requeue alike).
     const std::filesystem::path path = session.ResolvePath(c.args.word("--resume"));
-    resumed = ReadTrialsFile(path);
-    file.emplace(path, run, &*resumed);
-    options.known = {};
-    for (const auto& [index, record] : resumed->trials) options.known.emplace(index, record.result);
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec)) {
+      resumed = ReadTrialsFile(path);
+      for (const auto& [index, record] : resumed->trials) options.known.emplace(index, record.result);
+    }
+    file.emplace(path, run, resumed ? &*resumed : nullptr);
   } else if (c.args.has("--jsonl")) {
     file.emplace(session.ResolvePath(c.args.word("--jsonl")), run, nullptr);
   }
@@ -452,7 +455,8 @@ void RegisterExperimentCommands(CommandTable& table) {
                                  "--json prints the summary as one JSON object instead of the table. Across processes\n"
                                  "or machines: --shard I/K runs only the trials whose number minus 1 is I mod K\n"
                                  "(0 <= I < K), 'merge' adds the shards' files up; --resume FILE runs the trials FILE\n"
-                                 "lacks and appends them to it (after a kill; give the run's other options again).\n") +
+                                 "lacks and appends them to it (after a kill; give the run's other options again), or\n"
+                                 "starts FILE when there is none.\n") +
                      kExperimentOptionsHelp + kPlanOptionsHelp +
                      "\nCtrl-C stops after the running trials and prints the rows and figures of those done\n"
                      "(their lines are in the --jsonl file; --resume goes on).",

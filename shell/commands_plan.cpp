@@ -385,8 +385,10 @@ void RegisterPlanCommands(CommandTable& table) {
                          "and landing_error_m (where the centre descended through the peg-top height, and its\n"
                          "distance to the peg-top centre), over_peg, max_slip_m and max_slip_rotation_rad (the\n"
                          "ring against the hand from the end of the close to the release command), whether the\n"
-                         "robot touched the ring after the release, the final pose, and miss_reason. Over the\n"
-                         "peg means:\n") +
+                         "robot touched the ring after the release, the final pose (--json: xyz_m and rpy_rad\n"
+                         "arrays), success, miss_code (none, robot_hit_scene, robot_hit_itself, never_released,\n"
+                         "dropped_early, touched_after_release, slid_in_grasp, never_came_down, off_target: a\n"
+                         "stable name for programs) and miss_reason (the same in words). Over the peg means:\n") +
                      kOverPegDefinition +
                      "\n\nIn the inverted game (scene key game: peg_into_ring) the robot throws the peg into the\n"
                      "ring lying on the floor: the report starts with game: peg_into_ring, \"the ring\" above\n"

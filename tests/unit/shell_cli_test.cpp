@@ -173,7 +173,7 @@ TEST(CompletionTest, CompletesCommandsArgumentsAndNames) {
   const CommandTable table = BuildCommandTable();
   std::ostringstream out;
   Session session(table, out);
-  EXPECT_EQ(Complete(session, "").candidates.size(), 28u);  // first words of every command
+  EXPECT_EQ(Complete(session, "").candidates.size(), 29u);  // first words of every command
   EXPECT_EQ(Complete(session, "ja").candidates, (std::vector<std::string>{"jacobian"}));
   EXPECT_EQ(Complete(session, "set j").candidates, (std::vector<std::string>{"joint", "joints"}));
   EXPECT_EQ(Complete(session, "set ring ").candidates, (std::vector<std::string>{"pose", "velocity"}));
