@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "core/math/pose.h"
+#include "core/text/file_write.h"
 #include "core/text/json_write.h"
 #include "core/text/number_text.h"
 
@@ -212,11 +213,7 @@ void WriteRunLog(const std::filesystem::path& path, const RunLogInput& input, do
   } else {
     throw InputError("FILE must end in .csv or .json, got '" + path.filename().string() + "'");
   }
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(path.string(), std::string("cannot write run log: ") + std::strerror(errno));
-  out << text;
-  out.close();
-  if (!out) throw InputError(path.string(), std::string("cannot write run log: ") + std::strerror(errno));
+  WriteFileAtomically(path, text, "run log");
 }
 
 std::size_t RunLogTable::Column(std::string_view name) const {

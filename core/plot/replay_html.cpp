@@ -1,10 +1,7 @@
 #include "core/plot/replay_html.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <numbers>
@@ -15,6 +12,7 @@
 #include "core/execution/miss_reason.h"
 #include "core/kinematics/kinematics.h"
 #include "core/plot/replay_page.h"
+#include "core/text/file_write.h"
 #include "core/text/number_text.h"
 
 namespace ringtoss::plot {
@@ -440,11 +438,7 @@ ReplayPage BuildReplayPage(const ReplayInput& in) {
 }
 
 void WriteReplayPage(const std::filesystem::path& path, const ReplayPage& page) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(path.string(), std::string("cannot write the replay page: ") + std::strerror(errno));
-  out << page.html;
-  out.close();
-  if (!out) throw InputError(path.string(), std::string("cannot write the replay page: ") + std::strerror(errno));
+  WriteFileAtomically(path, page.html, "the replay page");
 }
 
 }  // namespace ringtoss::plot

@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -152,6 +155,25 @@ TEST_F(ReplayHtmlTest, BadInput) {
   EXPECT_THROW(plot::BuildReplayPage(in), InputError);
   in.three_js = "var THREE = '</script>';";
   EXPECT_THROW(plot::BuildReplayPage(in), InputError);
+}
+
+// The page replaces the file whole (temporary file, then rename): another hard link to the old
+// page keeps it, which writing in place would have truncated under it.
+TEST(ReplayPageFileTest, ANewPageReplacesTheFileInsteadOfRewritingIt) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("ringtoss_replay_file_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  plot::ReplayPage page;
+  page.html = std::string(1000, 'a');
+  plot::WriteReplayPage(dir / "r.html", page);
+  fs::create_hard_link(dir / "r.html", dir / "link.html");
+  page.html = "b";
+  plot::WriteReplayPage(dir / "r.html", page);
+  EXPECT_EQ(fs::file_size(dir / "link.html"), 1000u);
+  EXPECT_EQ(fs::file_size(dir / "r.html"), 1u);
+  EXPECT_THROW(plot::WriteReplayPage(dir / "no_such_dir" / "r.html", page), InputError);
+  fs::remove_all(dir);
 }
 
 }  // namespace

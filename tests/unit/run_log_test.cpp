@@ -207,6 +207,18 @@ TEST_F(RunLogTest, EveryKeepsBothReleaseInstantsAndJsonHasTheSameSteps) {
   }
 }
 
+// A new log replaces the file whole (temporary file, then rename): another hard link to the old
+// file keeps the old log, which writing in place (truncate, write) would have changed under it.
+TEST_F(RunLogTest, ANewLogReplacesTheFileInsteadOfRewritingIt) {
+  const fs::path path = *dir_ / "replace.csv", link = *dir_ / "replace_link.csv";
+  Run("export log " + path.string());
+  const std::uintmax_t old_size = fs::file_size(path);
+  fs::create_hard_link(path, link);
+  Run("export log " + path.string() + " --every 0.5");
+  EXPECT_EQ(fs::file_size(link), old_size);
+  EXPECT_LT(fs::file_size(path), old_size);
+}
+
 TEST_F(RunLogTest, BadInput) {
   EXPECT_THROW(Run("export log " + (*dir_ / "x.txt").string()), InputError);
   EXPECT_THROW(Run("export log " + (*dir_ / "x.csv").string() + " --every 0"), InputError);
