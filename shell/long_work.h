@@ -17,7 +17,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "core/experiments/parallel_work.h"
+#include "core/parallel/parallel_work.h"
 #include "shell/session.h"
 
 namespace ringtoss::shell {

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <optional>
 
-#include "core/analysis/flight.h"
+#include "core/flight/flight.h"
 #include "core/physics/physics_world.h"
 #include "core/physics/run_until.h"
 

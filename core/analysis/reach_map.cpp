@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/analysis/flight.h"
+#include "core/flight/flight.h"
 #include "core/errors.h"
 #include "core/planning/grasp_plan.h"
 #include "core/text/number_text.h"

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/experiments/parallel_work.h"
+#include "core/parallel/parallel_work.h"
 #include "core/model/robot_model.h"
 #include "core/planning/toss_plan.h"
 #include "core/scene/scene.h"

@@ -8,7 +8,7 @@
 #include "core/errors.h"
 #include "core/kinematics/kinematics.h"
 #include "core/kinematics/link_motion.h"
-#include "core/physics/grasp_geometry.h"
+#include "core/grasp/grasp_geometry.h"
 #include "core/physics/ring_shape.h"
 
 namespace ringtoss {

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "core/analysis/flight.h"
+#include "core/flight/flight.h"
 #include "core/execution/robot_contact_watch.h"
 #include "core/physics/physics_world.h"
 #include "core/planning/toss_plan.h"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/experiments/parallel_work.h"
+#include "core/parallel/parallel_work.h"
 #include "core/experiments/toss_trial.h"
 #include "core/model/robot_model.h"
 #include "core/scene/scene.h"

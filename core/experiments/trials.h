@@ -12,7 +12,7 @@
 #include <random>
 #include <vector>
 
-#include "core/experiments/parallel_work.h"
+#include "core/parallel/parallel_work.h"
 #include "core/experiments/sweep.h"
 #include "core/experiments/toss_trial.h"
 

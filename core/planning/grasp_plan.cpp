@@ -7,7 +7,7 @@
 
 #include "core/errors.h"
 #include "core/kinematics/kinematics.h"
-#include "core/physics/grasp_geometry.h"
+#include "core/grasp/grasp_geometry.h"
 #include "core/text/number_text.h"
 
 namespace ringtoss {

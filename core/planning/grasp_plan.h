@@ -3,7 +3,7 @@
 //
 // The ring (ring_over_peg): an antipodal grasp across the ring's tube. The fingers pinch the tube's two flat
 // faces (the pads press along the ring's axis), with the ring's centre one major radius beyond the
-// pads along the fingers (core/physics/grasp_geometry.h). The choice left is where on the tube to
+// pads along the fingers (core/grasp/grasp_geometry.h). The choice left is where on the tube to
 // pinch (the azimuth β, in the ring's frame, of the pinched point) and which finger goes on which
 // face; a pinch point is usable only where the lower pad can pass beside the platform.
 //
@@ -13,7 +13,7 @@
 // parent), in which H is fixed while the ring is held (X_LH). Every pose goes through IK on H.
 //
 // The peg (peg_into_ring): the pads pinch its side, its axis along the gripper's third axis
-// (core/physics/grasp_geometry.h: PegPoseBetweenPads), at its centre. The choice is the azimuth
+// (core/grasp/grasp_geometry.h: PegPoseBetweenPads), at its centre. The choice is the azimuth
 // β about the peg's axis from which the fingers come (H = Peg·Rz(β), flipped ·Rx(π); +x of H
 // points from the peg towards the wrist, as the ring's does), nearest the robot first. Its H has
 // the ring's conventions (+x towards the wrist, z vertical for an upright peg), so the throw

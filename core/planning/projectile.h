@@ -2,7 +2,7 @@
 // The ring's flight from release to goal (the study's §III-B), world frame W, SI units.
 //   v0 = (p_goal − p_init)/T − ½ g T                        (any flight time T > 0)
 //   level release (v0_z = 0): T = √(2 Δz / |g|), Δz = height of the release above the goal.
-// The simulator's symplectic Euler flight lands g·h·t/2 below the parabola (core/analysis/flight.h),
+// The simulator's symplectic Euler flight lands g·h·t/2 below the parabola (core/flight/flight.h),
 // so the *Discrete* variants solve for the release velocity whose discrete flight (step h) passes
 // exactly through the goal at a step boundary count that need not be whole: p(t) = p0 + v0 t +
 // ½ g t² + ½ g h t, i.e. the parabola with g·h/2 added to v0.
@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 #include <optional>
 
-#include "core/analysis/flight.h"
+#include "core/flight/flight.h"
 #include "core/scene/scene.h"
 
 namespace ringtoss {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/analysis/flight.h"
+#include "core/flight/flight.h"
 #include "core/errors.h"
 #include "core/kinematics/kinematics.h"
 #include "core/physics/ring_shape.h"

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <string_view>
 
-#include "core/analysis/flight.h"
+#include "core/flight/flight.h"
 #include "core/errors.h"
 #include "core/execution/miss_reason.h"
 #include "core/kinematics/kinematics.h"

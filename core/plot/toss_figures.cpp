@@ -5,7 +5,7 @@
 #include <limits>
 #include <numbers>
 
-#include "core/analysis/flight.h"
+#include "core/flight/flight.h"
 #include "core/kinematics/kinematics.h"
 #include "core/text/number_text.h"
 

@@ -44,10 +44,10 @@
 #include <utility>
 #include <vector>
 
-#include "core/analysis/flight.h"
+#include "core/flight/flight.h"
 #include "core/dynamics/inverse_dynamics.h"
 #include "core/kinematics/kinematics.h"
-#include "core/physics/grasp_geometry.h"
+#include "core/grasp/grasp_geometry.h"
 #include "core/physics/physics_world.h"
 #include "core/physics/ring_shape.h"
 #include "core/scene/scene_state.h"

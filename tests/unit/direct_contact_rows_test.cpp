@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "core/physics/grasp_geometry.h"
+#include "core/grasp/grasp_geometry.h"
 #include "core/physics/physics_world.h"
 #include "core/scene/scene_state.h"
 #include "core/trajectory/joint_trajectory.h"

@@ -3,7 +3,7 @@
 // brute-force stepping and an exact straight-line case, and the over-peg and in-ring tests on
 // built poses.
 
-#include "core/analysis/flight.h"
+#include "core/flight/flight.h"
 
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>

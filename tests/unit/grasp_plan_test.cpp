@@ -4,7 +4,7 @@
 
 #include "core/errors.h"
 #include "core/kinematics/kinematics.h"
-#include "core/physics/grasp_geometry.h"
+#include "core/grasp/grasp_geometry.h"
 #include "core/planning/grasp_plan.h"
 #include "core/scene/scene_loader.h"
 #include "core/scene/scene_state.h"

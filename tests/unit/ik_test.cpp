@@ -17,7 +17,7 @@
 #include "core/errors.h"
 #include "core/kinematics/kinematics.h"
 #include "core/math/pose.h"
-#include "core/physics/grasp_geometry.h"
+#include "core/grasp/grasp_geometry.h"
 #include "core/scene/scene_state.h"
 #include "shell/script_runner.h"
 #include "shell/session.h"

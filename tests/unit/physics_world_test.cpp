@@ -7,9 +7,9 @@
 
 #include <cmath>
 
-#include "core/analysis/flight.h"
+#include "core/flight/flight.h"
 #include "core/kinematics/kinematics.h"
-#include "core/physics/grasp_geometry.h"
+#include "core/grasp/grasp_geometry.h"
 #include "core/physics/run_until.h"
 #include "core/scene/scene_state.h"
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <unistd.h>  // getpid: a folder per test process
 
-#include "core/analysis/flight.h"
+#include "core/flight/flight.h"
 #include "core/trajectory/trajectory_csv.h"
 #include "shell/command_table.h"
 #include "shell/script_runner.h"

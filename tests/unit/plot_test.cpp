@@ -333,7 +333,7 @@ TEST_F(TossFigureTest, FlightFigureDrawsThePegToScaleBelowTheCrossing) {
   // Top-down: the peg at the centre of the right panel.
   EXPECT_GE(DiscHits(raster, top, peg.x(), peg.y(), scene.peg.radius_m, Hex("#5d4037")), 3);
   // The differences panel: the parabola lies g h t / 2 above the discrete flight, 1.49 mm at 0.3 s
-  // for h = 1 ms (core/analysis/flight.h), so its y range holds that.
+  // for h = 1 ms (core/flight/flight.h), so its y range holds that.
   const PanelLayout& dev = layout.panels[2];
   const double t_cross = plan_->predicted.crossing->t_s;
   EXPECT_GE(dev.y.max, 1000.0 * 9.81 * 0.001 * t_cross / 2 - 1e-9);

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/analysis/flight.h"
+#include "core/flight/flight.h"
 #include "core/errors.h"
 #include "core/planning/projectile.h"
 

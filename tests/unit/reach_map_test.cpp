@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/analysis/flight.h"
+#include "core/flight/flight.h"
 #include "core/analysis/reach_map.h"
 #include "core/errors.h"
 #include "core/scene/scene_loader.h"

@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "core/analysis/flight.h"
+#include "core/flight/flight.h"
 #include "core/errors.h"
 #include "core/kinematics/kinematics.h"
-#include "core/physics/grasp_geometry.h"
+#include "core/grasp/grasp_geometry.h"
 #include "core/scene/scene_loader.h"
 #include "core/scene/scene_state.h"
 

@@ -9,7 +9,7 @@
 #include <numbers>
 #include <string>
 
-#include "core/analysis/flight.h"
+#include "core/flight/flight.h"
 #include "core/kinematics/kinematics.h"
 #include "core/planning/toss_plan.h"
 #include "core/execution/miss_reason.h"

@@ -1,4 +1,4 @@
-#include "core/analysis/flight.h"
+#include "core/flight/flight.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "core/physics/grasp_geometry.h"
+#include "core/grasp/grasp_geometry.h"
 
 #include <vector>
 

@@ -1,4 +1,4 @@
-#include "core/experiments/parallel_work.h"
+#include "core/parallel/parallel_work.h"
 
 #include <algorithm>
 #include <chrono>
