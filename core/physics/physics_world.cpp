@@ -15,7 +15,9 @@
 #include "core/kinematics/kinematics.h"
 #include "core/physics/bullet_convert.h"
 #include "core/physics/capsule_box_collision.h"
+#include "core/physics/cone_friction_solver.h"
 #include "core/physics/direct_contact_solver.h"
+#include "core/physics/free_rotation.h"
 #include "core/physics/ring_shape.h"
 #include "core/physics/robot_multibody.h"
 #include "core/scene/scene_state.h"
@@ -269,6 +271,43 @@ struct PhysicsWorld::Impl {
     }
   }
 
+  // The thrown body's rotation as a free rigid body's (free_rotation.h), with Bullet's solver for
+  // the contacts. Before the step: the body's ω becomes the one free rotation reaches at the
+  // step's end (the gyroscopic change), so the contact impulses are solved on top of it. After:
+  // L = L_before + the contacts' angular impulse (Bullet applies it through the inertia at the
+  // step's start), the turn is free rotation with that L (not Bullet's turn about the final ω,
+  // right only for a sphere), and ω = I_W(R_after)⁻¹·L. Bullet's centre-of-mass translation
+  // stands. Without contacts L is exactly conserved.
+  struct FreeTurn {
+    Eigen::Matrix3d R_before;
+    Eigen::Vector3d L_before_W;
+    Eigen::Vector3d w_free_W;  // ω at the step's end without contacts
+  };
+  Eigen::Matrix3d InertiaW(const Eigen::Matrix3d& R, const Eigen::Vector3d& I_B) const {
+    return R * I_B.asDiagonal() * R.transpose();
+  }
+  FreeTurn StartFreeTurn(const Eigen::Matrix3d& R_before, double h) {
+    btRigidBody& body = ThrownBody();
+    const Eigen::Vector3d I_B = ToEigen(body.getInvInertiaDiagLocal()).cwiseInverse();
+    FreeTurn turn{R_before, InertiaW(R_before, I_B) * ToEigen(body.getAngularVelocity()), Eigen::Vector3d::Zero()};
+    const Eigen::Matrix3d R_free = RotateFreely(R_before, turn.L_before_W, I_B, h);
+    turn.w_free_W = InertiaW(R_free, I_B.cwiseInverse()) * turn.L_before_W;
+    body.setAngularVelocity(ToBt(turn.w_free_W));
+    return turn;
+  }
+  void FinishFreeTurn(const FreeTurn& turn, double h) {
+    btRigidBody& body = ThrownBody();
+    const Eigen::Vector3d I_B = ToEigen(body.getInvInertiaDiagLocal()).cwiseInverse();
+    const Eigen::Vector3d dw_W = ToEigen(body.getAngularVelocity()) - turn.w_free_W;  // from the contacts
+    const Eigen::Vector3d L_W = turn.L_before_W + InertiaW(turn.R_before, I_B) * dw_W;
+    const Eigen::Matrix3d R_after = RotateFreely(turn.R_before, L_W, I_B, h);
+    btTransform X_WCm = body.getWorldTransform();
+    X_WCm.setBasis(ToBt(R_after));
+    body.setAngularVelocity(ToBt(Eigen::Vector3d(InertiaW(R_after, I_B.cwiseInverse()) * L_W)));
+    body.setCenterOfMassTransform(X_WCm);  // also the world inertia, and the interpolation state
+    world->updateSingleAabb(&body);
+  }
+
   std::unique_ptr<btRigidBody> MakeStatic(btCollisionShape& shape, const Eigen::Isometry3d& X_W, double friction) {
     btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, &shape);
     info.m_startWorldTransform = ToBt(X_W);
@@ -303,7 +342,7 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const RobotModel& robot, const Ei
     s.direct_solver = direct.get();
     s.solver = std::move(direct);
   } else {
-    s.solver = std::make_unique<btMultiBodyConstraintSolver>();
+    s.solver = std::make_unique<ConeFrictionSolver<btMultiBodyConstraintSolver>>();
   }
   s.world = std::make_unique<btMultiBodyDynamicsWorld>(s.dispatcher.get(), &s.broadphase, s.solver.get(),
                                                        &s.collision_configuration);
@@ -372,6 +411,7 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const RobotModel& robot, const Ei
   s.ring = std::make_unique<btRigidBody>(ring_info);
   if (ring_free) {
     s.ring->setActivationState(DISABLE_DEACTIVATION);
+    s.ring->setFlags(0);  // no implicit gyroscopic term: Step turns the body (StartFreeTurn)
     // Positional friction anchors: without them Bullet's velocity-level friction lets a pinched ring
     // creep (measured: 7 mm in 2 s at 5 N grip; 0.03 mm with anchors).
     s.ring->setCollisionFlags(s.ring->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
@@ -393,6 +433,7 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const RobotModel& robot, const Ei
     peg_info.m_angularDamping = 0.0;
     s.peg = std::make_unique<btRigidBody>(peg_info);
     s.peg->setActivationState(DISABLE_DEACTIVATION);
+    s.peg->setFlags(0);  // as the ring's
     // No friction anchors (unlike the ring): anchored to the opening pads, the released peg was
     // dragged sideways for 44 ms (0.3 m/s off the planned release velocity, 5.5 cm landing
     // error); without them it leaves in 6 ms, and the 19 N pinch holds it to 1 mm anyway.
@@ -649,6 +690,7 @@ void PhysicsWorld::SetRingState(const RingState& state) {
   const Eigen::Vector3d v_WCm =
       state.v_WRing + state.w_WRing.cross(Eigen::Vector3d(X_WCm.translation() - state.X_WRing.translation()));
   ring.setWorldTransform(ToBt(X_WCm));
+  ring.updateInertiaTensor();  // the solver's world inertia follows the new orientation
   ring.setInterpolationWorldTransform(ring.getWorldTransform());
   ring.setLinearVelocity(ToBt(v_WCm));
   ring.setAngularVelocity(ToBt(state.w_WRing));
@@ -694,6 +736,7 @@ void PhysicsWorld::SetThrownState(const BodyState& state) {
   CheckVelocity(state.v_WB, state.w_WB, "peg");
   btRigidBody& peg = *impl_->peg;
   peg.setWorldTransform(ToBt(state.X_WB));
+  peg.updateInertiaTensor();
   peg.setInterpolationWorldTransform(peg.getWorldTransform());
   peg.setLinearVelocity(ToBt(state.v_WB));
   peg.setAngularVelocity(ToBt(state.w_WB));
@@ -888,7 +931,10 @@ void PhysicsWorld::Step(int steps) {
       }
     }
     s.robot->AddJointEfforts(tau);
+    std::optional<Impl::FreeTurn> free_turn;
+    if (!s.weld) free_turn = s.StartFreeTurn(thrown_before.X_WB.rotation(), h);
     s.world->stepSimulation(h, 0, h);
+    if (free_turn) s.FinishFreeTurn(*free_turn, h);
 
     // Blow-up check: restore the state before this step and say which body failed.
     std::string failure;
