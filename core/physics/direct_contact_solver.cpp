@@ -245,20 +245,6 @@ void DirectContactSolver::createMLCPFast(const btContactSolverInfo& info) {
     const int normal = friction_of_[order_[k]];
     permuted_friction_of_[k] = normal < 0 ? -1 : position_[normal];
   }
-  // Each contact's two lateral friction rows, which share one cone (spinning rows, Bullet's last
-  // ones, are bounded on their own).
-  partner_.resize(n);
-  for (int k = 0; k < n; ++k) partner_[k] = -1;
-  for (int k = 0; k < n; ++k) {
-    if (permuted_friction_of_[k] < 0 || order_[k] >= n - spinning_rows || partner_[k] >= 0) continue;
-    for (int m = k + 1; m < n; ++m) {
-      if (permuted_friction_of_[m] == permuted_friction_of_[k] && order_[m] < n - spinning_rows) {
-        partner_[k] = m;
-        partner_[m] = k;
-        break;
-      }
-    }
-  }
   a_.resize(n, n);
   for (int pi = 0; pi < n; ++pi) {
     const int i = order_[pi];
@@ -317,26 +303,15 @@ bool DirectContactSolver::SolutionIsSound(const btVectorXu& b, const btVectorXu&
 // The pivoting bounds each friction row by its normal's impulse at the moment it reaches the
 // first friction row; normals that change later leave friction where there is no normal force
 // (measured: pads' friction rows with zero normal in most held steps), which glued the released
-// peg of the inverted game to an opening finger for 0.17 s. And it bounds a contact's two friction
-// directions each by mu·N, a box whose corners reach √2·mu·N (measured: the arm pressed on the
-// platform had 148 N of friction on 140 N). So while some friction is off its bound or outside
-// its cone, solve again with the bounds fixed from the last normals, a contact found outside its
-// cone bounded by the box inscribed in the cone along its slip, and clamp what remains.
+// peg of the inverted game to an opening finger for 0.17 s. So while some friction row is off its
+// bound, solve again with the bounds fixed from the last normals, and clamp what remains.
 bool DirectContactSolver::SolveWithFrictionBounds(const btVectorXu& b, btVectorXu& x, int iterations) {
-  constexpr int kBoundPasses = 4;
-  constexpr btScalar kSlip_mps = 1e-9;  // below this a contact sticks
+  constexpr int kBoundPasses = 3;
   if (!SolveDantzig(dantzig_, a_, b, x, lo_, hi_, permuted_friction_of_, iterations)) return false;
   const int n = b.rows();
   box_lo_.resize(n);
   box_hi_.resize(n);
   no_friction_.resize(n);
-  coned_.assign(n, 0);
-  auto velocity = [&](int i) {  // w_i = (A x - b)_i: the row's velocity after the impulses
-    btScalar w = -b[i];
-    for (int j = 0; j < n; ++j) w += a_(i, j) * x[j];
-    return w;
-  };
-  auto beyond = [](btScalar value, btScalar bound) { return value > bound * (1 + 1e-9) + 1e-12; };
   auto off_bounds = [&]() {
     bool off = false;
     for (int i = 0; i < n; ++i) {
@@ -345,36 +320,9 @@ bool DirectContactSolver::SolveWithFrictionBounds(const btVectorXu& b, btVectorX
       box_hi_[i] = hi_[i];
       no_friction_[i] = -1;
       if (normal < 0) continue;
-      const btScalar limit = std::abs(hi_[i] * x[normal]);
-      const int j = partner_[i];
-      if (j < 0) {  // a spinning row, or a contact's only direction
-        box_hi_[i] = limit;
-        box_lo_[i] = -limit;
-        off = off || beyond(std::abs(x[i]), limit);
-        continue;
-      }
-      if (j < i) continue;  // the pair was bounded at its first row
-      const btScalar friction = std::hypot(x[i], x[j]);
-      if (beyond(friction, limit)) coned_[i] = coned_[j] = 1;
-      btScalar share_i = 1, share_j = 1;  // of the limit, per direction
-      if (coned_[i]) {
-        const btScalar w_i = velocity(i), w_j = velocity(j);
-        const btScalar slip = std::hypot(w_i, w_j);
-        if (slip > kSlip_mps) {
-          share_i = std::abs(w_i) / slip;
-          share_j = std::abs(w_j) / slip;
-        } else if (friction > 0) {
-          share_i = std::abs(x[i]) / friction;
-          share_j = std::abs(x[j]) / friction;
-        } else {
-          share_i = share_j = std::sqrt(btScalar(0.5));
-        }
-      }
-      box_hi_[i] = share_i * limit;
+      box_hi_[i] = std::abs(hi_[i] * x[normal]);
       box_lo_[i] = -box_hi_[i];
-      box_hi_[j] = share_j * limit;
-      box_lo_[j] = -box_hi_[j];
-      off = off || beyond(friction, limit) || beyond(std::abs(x[i]), box_hi_[i]) || beyond(std::abs(x[j]), box_hi_[j]);
+      off = off || std::abs(x[i]) > box_hi_[i] * (1 + 1e-9) + 1e-12;
     }
     return off;
   };

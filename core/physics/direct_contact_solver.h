@@ -14,10 +14,9 @@
 //
 // Falls back to Gauss-Seidel (with the world's iterations and residual threshold) when the island
 // has no robot contact, more than max_direct_rows rows, rolling friction rows, or the pivoting
-// fails. Friction is in the cone (|f_t| <= mu·f_n), as Gauss-Seidel's (cone_friction_solver.h):
-// a contact the two-direction box leaves outside it is solved again within the box inscribed in
-// the cone along its slip (SolveWithFrictionBounds); spinning (torsional) friction rows, which
-// Bullet's MLCP leaves out, are solved with the rest (|tau| <= mu_spin·f_n).
+// fails. Friction is the two-direction box of the direct solve (|f_i| <= mu·f_n per direction, so
+// |f_t| up to √2·mu·f_n), where Gauss-Seidel keeps it in the cone (cone_friction_solver.h); spinning (torsional) friction rows, which Bullet's MLCP
+// leaves out, are solved with the rest (|tau| <= mu_spin·f_n).
 
 #include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
 #include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
@@ -113,8 +112,6 @@ class DirectContactSolver : public ConeFrictionSolver<btMultiBodyMLCPConstraintS
   btAlignedObjectArray<btScalar> scratch_;
   btVectorXu box_lo_, box_hi_;                // friction bounds fixed from a solution's normals
   btAlignedObjectArray<int> no_friction_;      // all -1: the boxed re-solve
-  btAlignedObjectArray<int> partner_;          // a lateral friction row's other direction, or -1
-  std::vector<char> coned_;                    // lateral rows of contacts found outside their cone
   bool own_rows_ = true;
   bool check_rows_ = false;
   double max_row_difference_ = 0;
