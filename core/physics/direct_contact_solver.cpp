@@ -31,7 +31,7 @@ bool SolveDantzig(btDantzigSolver& solver, const btMatrixXu& A, const btVectorXu
 }  // namespace
 
 DirectContactSolver::DirectContactSolver(int max_direct_rows)
-    : btMultiBodyMLCPConstraintSolver(&dantzig_), max_direct_rows_(max_direct_rows) {}
+    : ConeFrictionSolver(&dantzig_), max_direct_rows_(max_direct_rows) {}
 
 bool DirectContactSolver::DirectApplies() const {
   const int rows = m_allConstraintPtrArray.size() + m_multiBodyAllConstraintPtrArray.size() +

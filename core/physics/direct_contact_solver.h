@@ -14,8 +14,8 @@
 //
 // Falls back to Gauss-Seidel (with the world's iterations and residual threshold) when the island
 // has no robot contact, more than max_direct_rows rows, rolling friction rows, or the pivoting
-// fails. Friction is the two-direction box of the direct solve (|f_i| <= mu·f_n per direction),
-// where Gauss-Seidel uses its implicit cone; spinning (torsional) friction rows, which Bullet's MLCP
+// fails. Friction is the two-direction box of the direct solve (|f_i| <= mu·f_n per direction, so
+// |f_t| up to √2·mu·f_n), where Gauss-Seidel keeps it in the cone (cone_friction_solver.h); spinning (torsional) friction rows, which Bullet's MLCP
 // leaves out, are solved with the rest (|tau| <= mu_spin·f_n).
 
 #include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
@@ -24,11 +24,12 @@
 #include <memory>
 #include <vector>
 
+#include "core/physics/cone_friction_solver.h"
 #include "core/physics/multibody_response.h"
 
 namespace ringtoss {
 
-class DirectContactSolver : public btMultiBodyMLCPConstraintSolver {
+class DirectContactSolver : public ConeFrictionSolver<btMultiBodyMLCPConstraintSolver> {
  public:
   explicit DirectContactSolver(int max_direct_rows);
 
