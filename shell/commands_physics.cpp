@@ -2,6 +2,7 @@
 // set friction, set timestep, set solver ..., set control, set gripper force.
 
 #include <cmath>
+#include <limits>
 #include <ostream>
 
 #include "core/analysis/launch.h"
@@ -154,6 +155,31 @@ void ContactsCommand(CommandContext& c) {
   double total_normal_N = 0;
   for (const auto& contact : contacts) total_normal_N += contact.normal_force_N;
   out << "total normal force_N: " << Fixed(total_normal_N, 4) << "\n";
+  // Gauss-Seidel keeps friction in the Coulomb cone (|F_t| <= mu N); the direct solver bounds each
+  // of its two friction directions by mu N alone (a pyramid), so its contacts can exceed the cone
+  // by up to sqrt(2): say so rather than print such forces as if they were Coulomb's.
+  std::size_t over = 0;
+  double worst_ratio = 0.0;
+  const ContactReport* worst = nullptr;
+  for (const auto& contact : contacts) {
+    const double limit_N = contact.friction_coefficient * contact.normal_force_N;
+    const double friction_N = contact.friction_force_W.norm();
+    if (friction_N > limit_N * (1.0 + 1e-6) + 1e-9) {
+      ++over;
+      const double ratio = limit_N > 0.0 ? friction_N / limit_N : std::numeric_limits<double>::infinity();
+      if (worst == nullptr || ratio > worst_ratio) {
+        worst_ratio = ratio;
+        worst = &contact;
+      }
+    }
+  }
+  if (worst != nullptr) {
+    out << "friction beyond the cone: " << over << " of " << contacts.size() << " contacts; the most "
+        << BodyLabel(worst->body_a, worst->link_a) << " on " << BodyLabel(worst->body_b, worst->link_b) << ", "
+        << Fixed(worst->friction_force_W.norm(), 4) << " N at mu N = "
+        << Fixed(worst->friction_coefficient * worst->normal_force_N, 4)
+        << " N (the direct solver bounds each of two friction directions by mu N: up to sqrt(2) mu N)\n";
+  }
 }
 
 void SetRingVelocity(CommandContext& c) {
@@ -337,7 +363,10 @@ void RegisterPhysicsCommands(CommandTable& table) {
              .help = "Each contact: the two bodies (robot contacts name the link), the world point (m), the\n"
                      "unit normal from b to a, the signed distance (m, negative = penetration), the normal\n"
                      "force and the friction force magnitude (N: the solver's impulses divided by the time\n"
-                     "step). BODY: robot, ring, peg, platform or ground.",
+                     "step). BODY: robot, ring, peg, platform or ground. Friction stays within mu times the\n"
+                     "normal force (the Coulomb cone) except at contacts the direct solver solves ('set solver\n"
+                     "direct'), which bound each of two friction directions alone: a last line names those\n"
+                     "beyond the cone, if any.",
              .handler = ContactsCommand});
   table.Add({.name = "set ring velocity",
              .args = TwistArgSpecs(),

@@ -828,6 +828,7 @@ std::vector<ContactReport> PhysicsWorld::Contacts(std::optional<SceneBody> body)
       report.friction_force_W = (point.m_appliedImpulseLateral1 * ToEigen(point.m_lateralFrictionDir1) +
                                  point.m_appliedImpulseLateral2 * ToEigen(point.m_lateralFrictionDir2)) /
                                 h;
+      report.friction_coefficient = point.m_combinedFriction;
       reports.push_back(std::move(report));
     }
     return true;

@@ -99,6 +99,7 @@ struct ContactReport {
   double distance_m = 0.0;                               // negative when penetrating
   double normal_force_N = 0.0;                           // applied impulse / time step
   Eigen::Vector3d friction_force_W = Eigen::Vector3d::Zero();  // on A, lateral impulses / time step
+  double friction_coefficient = 0.0;                          // the pair's combined sliding friction
 };
 
 class PhysicsWorld {
