@@ -361,7 +361,9 @@ void RegisterPhysicsCommands(CommandTable& table) {
              .handler = SetTimestep});
   table.Add({.name = "set solver iterations",
              .args = {{.name = "N", .kind = ArgKind::kInteger}},
-             .summary = "set the constraint solver's iteration cap (default 50)",
+             // The default from PhysicsSettings itself: a number typed here went stale once (50 for 200).
+             .summary = "set the constraint solver's iteration cap (default " +
+                        std::to_string(PhysicsSettings{}.solver_iterations) + ")",
              .help = "The solver stops earlier once its residual is below the threshold ('set solver\n"
                      "threshold', default 1e-7).",
              .handler = SetSolverIterations});

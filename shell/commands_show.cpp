@@ -4,6 +4,7 @@
 
 #include "core/errors.h"
 #include "core/kinematics/kinematics.h"
+#include "core/text/number_text.h"
 #include "shell/commands.h"
 #include "shell/format.h"
 #include "shell/session.h"
@@ -76,6 +77,12 @@ void ShowRobot(const SceneState& state, std::ostream& out) {
     out << Pad(joint.name, width) << "  " << Pad(JointTypeName(joint.type), 10) << "  "
         << Pad(robot.links()[joint.parent_link].name, width) << "  " << Pad(robot.links()[joint.child_link].name, width)
         << "  " << (joint.type == JointType::kFixed ? "-" : FixedList(joint.axis_J, 3)) << "\n";
+  }
+  for (const Joint& joint : robot.joints()) {
+    if (!joint.mimic) continue;
+    out << "mimic: " << joint.name << " = " << ShortestText(joint.mimic->multiplier) << " * "
+        << robot.joints()[joint.mimic->leader_joint].name << " + " << ShortestText(joint.mimic->offset)
+        << " (follows it; not set on its own)\n";
   }
   for (const std::string& note : robot.notes()) out << "note: " << note << "\n";
 }

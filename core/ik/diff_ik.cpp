@@ -23,7 +23,11 @@ std::vector<int> ChainOf(const RobotModel& model, int link) {
   std::vector<int> chain;
   for (int j = model.links()[link].parent_joint; j >= 0;) {
     const Joint& joint = model.joints()[j];
-    if (joint.q_index >= 0) chain.push_back(joint.q_index);
+    if (joint.q_index >= 0) {
+      // A follower is moved through its leader (whose Jacobian column carries it).
+      const int k = joint.mimic ? joint.mimic->leader_q_index : joint.q_index;
+      if (std::find(chain.begin(), chain.end(), k) == chain.end()) chain.push_back(k);
+    }
     j = model.links()[joint.parent_link].parent_joint;
   }
   std::reverse(chain.begin(), chain.end());
@@ -121,6 +125,7 @@ DiffIkResult SolveDiffIk(const RobotModel& model, const IkFrame& frame, const Ve
   result.scale = scale;
   result.qd = VectorXd::Zero(q.size());
   for (Eigen::Index k = 0; k < n; ++k) result.qd(chain[k]) = qd_chain(k);
+  model.ApplyMimicToRates(result.qd);
   result.V_WF_achieved = J * result.qd;
   return result;
 }

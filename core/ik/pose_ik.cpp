@@ -404,6 +404,12 @@ PoseIkSolver::PoseIkSolver(const RobotModel& model, const IkFrame& frame, const 
       pending = pending * joint.X_PJ;
       continue;
     }
+    // Its chain has one unknown per joint; a follower is not one.
+    if (joint.mimic) {
+      throw InputError("pose IK does not solve through mimic joint " + joint.name + " (it follows " +
+                       model.joints()[joint.mimic->leader_joint].name + "), which moves link " +
+                       model.links()[frame.link].name);
+    }
     ChainJoint c;
     c.type = joint.type;
     c.X_PJ = pending * joint.X_PJ;

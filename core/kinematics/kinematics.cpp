@@ -36,21 +36,22 @@ void CheckBasePose(const Isometry3d& X_WB) {
 }
 
 // Pose of a joint's child link C in its parent link P: X_PC = X_PJ · motion(q). The child link
-// frame is the joint frame after the motion (URDF), so the axis is also axis_J in C.
+// frame is the joint frame after the motion (URDF), so the axis is also axis_J in C. A follower
+// moves with its leader's entry of q (JointPosition).
 Isometry3d ChildInParent(const Joint& joint, const Eigen::VectorXd& q) {
   switch (joint.type) {
     case JointType::kFixed:
       return joint.X_PJ;
     case JointType::kPrismatic: {
       Isometry3d X_PC = joint.X_PJ;
-      X_PC.translation() += joint.X_PJ.linear() * (q(joint.q_index) * joint.axis_J);
+      X_PC.translation() += joint.X_PJ.linear() * (JointPosition(joint, q) * joint.axis_J);
       return X_PC;
     }
     case JointType::kRevolute:
     case JointType::kContinuous:
       break;
   }
-  const double theta = q(joint.q_index);
+  const double theta = JointPosition(joint, q);
   const double s = std::sin(theta);
   const double c = std::cos(theta);
   const Vector3d& a = joint.axis_J;
@@ -125,12 +126,22 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> ComputeGeometricJacobian(const RobotMod
       // C is the joint's child link: the axis is axis_J in C and the joint origin is C's origin.
       const Matrix3d R_LC = X_CL.linear().transpose();
       const Vector3d a_L = R_LC * joint.axis_J;
+      // A follower's motion is its leader's, scaled: it adds to the leader's column (a leader
+      // may also move the link itself). Without followers, plain assignment as always.
+      const int column = joint.mimic ? joint.mimic->leader_q_index : joint.q_index;
+      const double scale = joint.mimic ? joint.mimic->multiplier : 1.0;
+      Eigen::Matrix<double, 6, 1> motion = Eigen::Matrix<double, 6, 1>::Zero();
       if (joint.type == JointType::kPrismatic) {
-        J.col(joint.q_index).head<3>() = a_L;
+        motion.head<3>() = a_L;
       } else {
         const Vector3d p_LC = -(R_LC * X_CL.translation());
-        J.col(joint.q_index).head<3>() = a_L.cross(p_LF - p_LC);
-        J.col(joint.q_index).tail<3>() = a_L;
+        motion.head<3>() = a_L.cross(p_LF - p_LC);
+        motion.tail<3>() = a_L;
+      }
+      if (model.has_mimic_joints()) {
+        J.col(column) += scale * motion;
+      } else {
+        J.col(column) = motion;
       }
     }
     X_CL = ChildInParent(joint, q) * X_CL;

@@ -40,8 +40,9 @@ LinkMotion ComputeLinkMotion(const RobotModel& model, const Eigen::VectorXd& q, 
     if (joint.type == JointType::kFixed) continue;
     // The axis in the world: the same in the joint frame and in the child frame.
     const Eigen::Vector3d axis_W = c.X_WL.linear() * joint.axis_J;
-    const double rate = qd(joint.q_index);
-    const double acceleration = qdd(joint.q_index);
+    // A follower moves at its leader's rate, scaled (as FK poses it).
+    const double rate = JointRate(joint, qd);
+    const double acceleration = JointRate(joint, qdd);
     if (joint.type == JointType::kPrismatic) {
       // Sliding along an axis that turns with the parent: Coriolis 2 ω × v_rel.
       c.v_W += axis_W * rate;

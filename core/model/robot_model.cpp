@@ -14,6 +14,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <console_bridge/console.h>
 #include <cstring>
@@ -24,7 +25,10 @@
 #include <unordered_map>
 #include <utility>
 
+#include <Eigen/Eigenvalues>
+
 #include "core/errors.h"
+#include "core/text/number_text.h"
 #include "core/text/quote_text.h"
 #include "core/text/file_read.h"
 
@@ -60,6 +64,13 @@ std::string Num(double value) {
   out.precision(17);
   out << value;
   return out.str();
+}
+
+std::string Significant(double value) {
+  char buffer[32];
+  const std::to_chars_result result =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 6);
+  return std::string(buffer, result.ptr);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -418,12 +429,15 @@ class RobotModelBuilder {
     } catch (...) {
       errors.push_back("unknown urdfdom failure");
     }
+    std::string reason;
+    for (const std::string& error : errors) reason += (reason.empty() ? "" : "; ") + error;
     if (!urdf_model) {
-      std::string reason;
-      for (const std::string& error : errors) reason += (reason.empty() ? "" : "; ") + error;
       if (reason.empty()) reason = "urdfdom rejected it without a message";
       throw ModelError(source_, "invalid URDF: " + reason);
     }
+    // urdfdom returns a link it could not read (a NaN or missing mass, an unparsable inertia or
+    // geometry) with what it read so far: mass 0, no visuals, no collisions. Refuse it instead.
+    if (!errors.empty()) FailUnreadLink(reason, errors);
     // Links own their children: unlink them before urdfdom's model is freed, so that a long chain
     // is not destroyed recursively.
     struct Unlink {
@@ -438,6 +452,7 @@ class RobotModelBuilder {
     model_.name_ = urdf_model->getName();
     AddSkippedNotes(scan);
     BuildTree(*urdf_model);
+    ResolveMimics();
     return std::move(model_);
   }
 
@@ -453,6 +468,19 @@ class RobotModelBuilder {
   }
   [[noreturn]] void FailJoint(const std::string& joint, const std::string& message) const {
     throw ModelError(JointWhere(joint), "invalid URDF: joint '" + joint + "' " + message);
+  }
+  // urdfdom names the link as "... for Link [NAME]".
+  [[noreturn]] void FailUnreadLink(const std::string& reason, const std::vector<std::string>& errors) const {
+    constexpr std::string_view kMarker = "for Link [";
+    for (const std::string& error : errors) {
+      const std::size_t at = error.find(kMarker);
+      const std::size_t end = at == std::string::npos ? at : error.find(']', at + kMarker.size());
+      if (end != std::string::npos) {
+        const std::string link = error.substr(at + kMarker.size(), end - at - kMarker.size());
+        FailLink(link, "could not be read (urdfdom: " + reason + ")");
+      }
+    }
+    throw ModelError(source_, "invalid URDF: " + reason);
   }
 
   void CountElements(const XmlScan& scan) const {
@@ -569,6 +597,64 @@ class RobotModelBuilder {
     }
   }
 
+  // Leaders by name, now that every joint has its index. A leader must be a movable joint that
+  // mimics nothing itself, so one pass over q (ApplyMimic) sets every follower.
+  void ResolveMimics() {
+    for (const PendingMimic& pending : pending_mimics_) {
+      Joint& joint = model_.joints_[pending.joint];
+      const std::string mimics = "mimics '" + pending.leader + "'";
+      if (joint.type == JointType::kFixed) FailJoint(joint.name, "is fixed but has a <mimic>");
+      if (!AllFinite({pending.multiplier, pending.offset})) {
+        FailJoint(joint.name, "<mimic> multiplier and offset must be finite (got " + Num(pending.multiplier) +
+                                  ", " + Num(pending.offset) + ")");
+      }
+      const std::optional<int> leader = model_.FindJoint(pending.leader);
+      if (!leader) FailJoint(joint.name, mimics + ", which is not a joint of the robot");
+      if (*leader == pending.joint) FailJoint(joint.name, "mimics itself");
+      const Joint& leader_joint = model_.joints_[*leader];
+      if (leader_joint.q_index < 0) FailJoint(joint.name, mimics + ", which is fixed");
+      joint.mimic = Mimic{*leader, leader_joint.q_index, pending.multiplier, pending.offset};
+    }
+    for (const Joint& joint : model_.joints_) {
+      if (!joint.mimic) continue;
+      const Joint& leader = model_.joints_[joint.mimic->leader_joint];
+      if (leader.mimic) {
+        FailJoint(joint.name, "mimics '" + leader.name + "', which itself mimics '" +
+                                  model_.joints_[leader.mimic->leader_joint].name +
+                                  "'; a leader must move independently");
+      }
+      model_.has_mimic_joints_ = true;
+    }
+  }
+
+  // Principal moments positive (positive definite) and each at most the sum of the other two
+  // (a real body's), so that Bullet and the dynamics get a body that can exist. Mass 0 (a
+  // massless frame) takes no inertia.
+  void CheckInertia(const std::string& link, double mass_kg, const Eigen::Matrix3d& I) const {
+    const auto values = [&] {
+      return "(ixx " + ShortestText(I(0, 0)) + ", iyy " + ShortestText(I(1, 1)) + ", izz " + ShortestText(I(2, 2)) +
+             ", ixy " + ShortestText(I(0, 1)) + ", ixz " + ShortestText(I(0, 2)) + ", iyz " + ShortestText(I(1, 2)) +
+             " kg·m²)";
+    };
+    if (mass_kg == 0.0) {
+      if (!I.isZero(0.0)) FailLink(link, "has mass 0 but a nonzero inertia " + values());
+      return;
+    }
+    const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I, Eigen::EigenvaluesOnly).eigenvalues();
+    const auto principal = [&] {
+      // Six digits: the eigen solver's last bits are noise (0.029999999999999995 for 0.03).
+      return "principal moments " + Significant(moments(0)) + ", " + Significant(moments(1)) + ", " +
+             Significant(moments(2)) + " kg·m²";
+    };
+    if (!(moments(0) > 0.0)) FailLink(link, "inertia is not positive definite: " + principal() + " " + values());
+    // Rounding: published values on a thin rod's boundary (0.01 + 0.1 = 0.11) must pass.
+    constexpr double kRelativeTolerance = 1e-9;
+    if (moments(0) + moments(1) < moments(2) * (1.0 - kRelativeTolerance)) {
+      FailLink(link, "inertia breaks the triangle inequality: " + principal() + " (the two smaller must add up to "
+                     "at least the largest) " + values());
+    }
+  }
+
   // A primitive (box, cylinder, sphere) at `origin`; nullopt for another type. `what` names the
   // element in errors ("collision", "visual").
   std::optional<CollisionShape> MakeShape(const urdf::Geometry& geometry, const urdf::Pose& origin,
@@ -609,6 +695,11 @@ class RobotModelBuilder {
     return shape;
   }
 
+  // Drake's idiom for a contact point: <sphere radius="0"/>. Nothing to collide or draw here.
+  static bool IsPointSphere(const urdf::Geometry& geometry) {
+    return geometry.type == urdf::Geometry::SPHERE && static_cast<const urdf::Sphere&>(geometry).radius == 0.0;
+  }
+
   Link MakeLink(const urdf::Link& urdf_link) {
     Link link;
     link.name = urdf_link.name;
@@ -622,6 +713,7 @@ class RobotModelBuilder {
       inertial.I_Cm_kgm2 << in.ixx, in.ixy, in.ixz,  //
           in.ixy, in.iyy, in.iyz,                    //
           in.ixz, in.iyz, in.izz;
+      CheckInertia(link.name, inertial.mass_kg, inertial.I_Cm_kgm2);
       link.inertial = inertial;
     }
     for (const urdf::CollisionSharedPtr& collision : urdf_link.collision_array) {
@@ -633,6 +725,10 @@ class RobotModelBuilder {
       if (geometry.type == urdf::Geometry::MESH) {
         model_.notes_.push_back("link " + link.name + ": mesh collision skipped (" +
                                 static_cast<const urdf::Mesh&>(geometry).filename + ")");
+        continue;
+      }
+      if (IsPointSphere(geometry)) {
+        model_.notes_.push_back("link " + link.name + ": collision sphere of radius 0 (a contact point) skipped");
         continue;
       }
       std::optional<CollisionShape> shape = MakeShape(geometry, collision->origin, "collision", link.name);
@@ -649,6 +745,10 @@ class RobotModelBuilder {
       const urdf::Geometry& geometry = *visual->geometry;
       if (geometry.type == urdf::Geometry::MESH) {
         link.mesh_visuals.push_back(static_cast<const urdf::Mesh&>(geometry).filename);
+        continue;
+      }
+      if (IsPointSphere(geometry)) {
+        model_.notes_.push_back("link " + link.name + ": visual sphere of radius 0 skipped");
         continue;
       }
       std::optional<CollisionShape> shape = MakeShape(geometry, visual->origin, "visual", link.name);
@@ -686,6 +786,10 @@ class RobotModelBuilder {
         FailJoint(joint.name, "has an unknown type");
     }
     joint.X_PJ = Pose(urdf_joint.parent_to_joint_origin_transform, "origin", true, joint.name);
+    if (urdf_joint.mimic) {
+      pending_mimics_.push_back({static_cast<int>(model_.joints_.size()), urdf_joint.mimic->joint_name,
+                                 urdf_joint.mimic->multiplier, urdf_joint.mimic->offset});
+    }
     if (joint.type == JointType::kFixed) return joint;  // no axis, no limits
 
     const Eigen::Vector3d axis(urdf_joint.axis.x, urdf_joint.axis.y, urdf_joint.axis.z);
@@ -715,10 +819,6 @@ class RobotModelBuilder {
     } else if (joint.type != JointType::kContinuous) {
       FailJoint(joint.name, std::string("is ") + JointTypeName(joint.type) + " but has no <limit>");
     }
-    if (urdf_joint.mimic) {
-      model_.notes_.push_back("joint " + joint.name + ": <mimic> of " + urdf_joint.mimic->joint_name +
-                              " ignored (it moves independently)");
-    }
     return joint;
   }
 
@@ -726,6 +826,13 @@ class RobotModelBuilder {
   const std::string& source_;
   std::unordered_map<std::string, int> link_lines_;
   std::unordered_map<std::string, int> joint_lines_;
+  struct PendingMimic {
+    int joint;  // index into joints_
+    std::string leader;
+    double multiplier;
+    double offset;
+  };
+  std::vector<PendingMimic> pending_mimics_;
   RobotModel model_;
 };
 
@@ -823,6 +930,20 @@ Eigen::VectorXd RobotModel::nominal_positions() const {
   return PerPosition(joints_, movable_joints_, [](const JointLimits& l) {
     return std::isfinite(l.lower) && std::isfinite(l.upper) ? 0.5 * (l.lower + l.upper) : 0.0;
   });
+}
+
+void RobotModel::ApplyMimic(Eigen::VectorXd& q) const {
+  if (!has_mimic_joints_) return;
+  for (const int j : movable_joints_) {
+    if (joints_[j].mimic) q(joints_[j].q_index) = JointPosition(joints_[j], q);
+  }
+}
+
+void RobotModel::ApplyMimicToRates(Eigen::VectorXd& qd) const {
+  if (!has_mimic_joints_) return;
+  for (const int j : movable_joints_) {
+    if (joints_[j].mimic) qd(joints_[j].q_index) = JointRate(joints_[j], qd);
+  }
 }
 
 void RobotModel::SetAccelerationLimit(std::string_view joint_name, double acceleration_limit) {

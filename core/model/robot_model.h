@@ -8,6 +8,14 @@
 // link's child joints). Units: m, rad, kg, N, N·m.
 // links() and joints() follow the same tree order (root link first; a joint's parent link
 // always comes before its child link), which kinematics relies on.
+//
+// Mimic joints (URDF <mimic>, e.g. a hand's second finger): a follower keeps its own entry in q,
+// because physics and dynamics move it as a joint of its own (Drake's and MuJoCo's choice), but
+// that entry is not free: q(follower) = multiplier · q(leader) + offset. Kinematics (FK,
+// Jacobians, link motion) reads the leader, so a Jacobian's leader column carries its followers'
+// motion and the follower's column is zero; setters (ApplyMimic) write the follower's entry;
+// the physics controller drives it to follow its leader's reference. A leader moves freely (no
+// chains of mimics).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -33,6 +41,14 @@ struct JointLimits {
   double acceleration = std::numeric_limits<double>::infinity();  // rad/s² or m/s²; set by the scene
 };
 
+// <mimic>: this joint's position is multiplier · (leader's position) + offset.
+struct Mimic {
+  int leader_joint = -1;    // index into RobotModel::joints()
+  int leader_q_index = -1;  // the leader's entry in q
+  double multiplier = 1.0;  // (m or rad) per (m or rad) of the leader
+  double offset = 0.0;      // m or rad
+};
+
 struct Joint {
   std::string name;
   JointType type = JointType::kFixed;
@@ -42,7 +58,18 @@ struct Joint {
   Eigen::Vector3d axis_J = Eigen::Vector3d::UnitZ();       // unit axis in J (URDF <axis>)
   JointLimits limits;
   int q_index = -1;                              // index into q, or -1 for a fixed joint
+  std::optional<Mimic> mimic;                    // set for a follower (see the top of this file)
 };
+
+// A movable joint's position (rad or m) in q, a follower's from its leader.
+inline double JointPosition(const Joint& joint, const Eigen::VectorXd& q) {
+  return joint.mimic ? joint.mimic->multiplier * q(joint.mimic->leader_q_index) + joint.mimic->offset
+                     : q(joint.q_index);
+}
+// Its rate (or acceleration) in qd (or qdd): the offset drops out.
+inline double JointRate(const Joint& joint, const Eigen::VectorXd& qd) {
+  return joint.mimic ? joint.mimic->multiplier * qd(joint.mimic->leader_q_index) : qd(joint.q_index);
+}
 
 struct Inertial {
   double mass_kg = 0.0;
@@ -117,7 +144,15 @@ class RobotModel {
   // Sets a movable joint's acceleration limit (the scene file carries them). Throws InputError.
   void SetAccelerationLimit(std::string_view joint_name, double acceleration_limit);
 
-  // Notes about what the parser skipped (meshes, transmissions, gazebo tags, ...), one per item.
+  // True when some joint mimics another.
+  bool has_mimic_joints() const { return has_mimic_joints_; }
+  // Writes every follower's entry of q from its leader (q: one entry per movable joint).
+  void ApplyMimic(Eigen::VectorXd& q) const;
+  // The same for rates or accelerations (no offset).
+  void ApplyMimicToRates(Eigen::VectorXd& qd) const;
+
+  // Notes about what the parser skipped (meshes, transmissions, gazebo tags, radius-0 spheres,
+  // ...), one per item.
   const std::vector<std::string>& notes() const { return notes_; }
 
  private:
@@ -127,6 +162,7 @@ class RobotModel {
   std::vector<Joint> joints_;
   std::vector<int> movable_joints_;
   int root_link_ = -1;
+  bool has_mimic_joints_ = false;
   std::vector<std::string> notes_;
 };
 

@@ -846,6 +846,10 @@ void PhysicsWorld::Step(int steps) {
         s.trajectory.reset();
       }
     }
+    // A follower (<mimic>) tracks its leader's reference, whatever was given for it.
+    model.ApplyMimic(q_ref);
+    model.ApplyMimicToRates(qd_ref);
+    model.ApplyMimicToRates(qdd_ref);
 
     tau.setZero();
     if (settings_.control == ControlMode::kComputedTorque) {

@@ -497,6 +497,58 @@ class SceneParser {
   }
 
   // --- Robot -----------------------------------------------------------------------------------
+  // Joints the scene gives no start position start at 0, and followers at their leader's image:
+  // each must lie inside its limits, or the start pose is missing a joint.
+  void CheckStartPose(const RobotInput& input, const Scene& scene, const RobotModel& robot) const {
+    const std::string key = input.positions ? input.positions->path : "robot.initial_positions";
+    const auto given = [&](const std::string& name) -> const JointValue* {
+      for (const JointValue& jv : input.initial_positions) {
+        if (jv.name == name) return &jv;
+      }
+      return nullptr;
+    };
+    const auto unit_of = [&](const Joint& joint) -> std::string {
+      return joint.type == JointType::kPrismatic ? "m" : "rad";
+    };
+    const auto limits_text = [&](const Joint& joint) {
+      std::string text = "[";  // appended, not "[" + ...: GCC 12 warns falsely (-Wrestrict)
+      text += Num(joint.limits.lower, NumFormat::kFixed) + ", " + Num(joint.limits.upper, NumFormat::kFixed) + "] ";
+      text += unit_of(joint);
+      return text;
+    };
+    const auto outside = [](const Joint& joint, double q) {
+      return q < joint.limits.lower - kLimitTolerance || q > joint.limits.upper + kLimitTolerance;
+    };
+    for (const int j : robot.movable_joints()) {
+      const Joint& joint = robot.joints()[j];
+      if (joint.mimic) continue;
+      if (scene.robot.initial_positions.count(joint.name) || !outside(joint, 0.0)) continue;
+      if (input.positions) {
+        Fail(input.positions->line, key + " has no start position for joint " + joint.name + " of " + robot.name() +
+                                        ", and its default 0 " + unit_of(joint) + " is outside its limits " +
+                                        limits_text(joint) + "; add " + key + "." + joint.name);
+      }
+      Fail(input.urdf.line, key + " is missing: joint " + joint.name + " of " + robot.name() +
+                                " cannot start at its default 0 " + unit_of(joint) + ", outside its limits " +
+                                limits_text(joint) + "; give the start pose in " + key);
+    }
+    for (const int j : robot.movable_joints()) {
+      const Joint& joint = robot.joints()[j];
+      if (!joint.mimic) continue;
+      const Joint& leader = robot.joints()[joint.mimic->leader_joint];
+      const auto at = scene.robot.initial_positions.find(leader.name);
+      const double q_leader = at == scene.robot.initial_positions.end() ? 0.0 : at->second;
+      const double q = joint.mimic->multiplier * q_leader + joint.mimic->offset;
+      if (!outside(joint, q)) continue;
+      const JointValue* jv = given(leader.name);
+      const std::string start = jv ? jv->entry.path + " = " + jv->text : "the default 0 " + unit_of(leader) + " of " + leader.name;
+      Fail(jv ? jv->entry.line : input.positions ? input.positions->line : input.urdf.line,
+           start + " puts joint " + joint.name + " (<mimic>: " + Num(joint.mimic->multiplier) + " * " + leader.name +
+               " + " + Num(joint.mimic->offset) + ") at " + Num(q, NumFormat::kFixed) + " " + unit_of(joint) +
+               ", outside its limits " + limits_text(joint));
+    }
+  }
+
   RobotModel LoadRobot(const RobotInput& input, Scene& scene) const {
     const fs::path& path = scene.robot.urdf_path;
     const std::string given = input.urdf.value.Scalar();
@@ -544,6 +596,11 @@ class SceneParser {
 
     for (const JointValue& jv : input.initial_positions) {
       const Joint& joint = movable_joint(jv);
+      if (joint.mimic) {
+        const std::string& leader = robot.joints()[joint.mimic->leader_joint].name;
+        Fail(jv.entry.line, jv.entry.path + " sets joint " + joint.name + ", which follows " + leader +
+                                " (<mimic>); give the position of " + leader + " instead");
+      }
       // Degrees apply to revolute/continuous joints; prismatic positions are in metres either way.
       const bool degrees = input.positions_in_degrees && joint.type != JointType::kPrismatic;
       double q = degrees ? jv.value * kDegToRad : jv.value;
@@ -560,6 +617,7 @@ class SceneParser {
       q = std::clamp(q, limits.lower, limits.upper);
       scene.robot.initial_positions[jv.name] = q;
     }
+    CheckStartPose(input, scene, robot);
 
     for (std::size_t i = 0; i < scene.robot.allowed_collisions.size(); ++i) {
       const auto& [a, b] = scene.robot.allowed_collisions[i];

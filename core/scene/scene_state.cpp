@@ -65,7 +65,26 @@ Eigen::VectorXd InitialPositions(const Scene& scene, const RobotModel& robot) {
   for (const auto& [name, position] : scene.robot.initial_positions) {
     q(robot.joints()[robot.GetJointIndex(name)].q_index) = position;
   }
+  robot.ApplyMimic(q);
   return q;
+}
+
+void CheckMimicPositions(const RobotModel& robot, const Eigen::VectorXd& q) {
+  // The same tolerance as the limits: a value read back from printed text must pass.
+  constexpr double kMimicTolerance = 1e-9;
+  for (const int j : robot.movable_joints()) {
+    const Joint& joint = robot.joints()[j];
+    if (!joint.mimic) continue;
+    const double follows = JointPosition(joint, q);
+    if (!(std::abs(q(joint.q_index) - follows) <= kMimicTolerance)) {
+      const Mimic& mimic = *joint.mimic;
+      const char* unit = joint.type == JointType::kPrismatic ? " m" : " rad";
+      throw InputError("joint " + joint.name + " follows " + robot.joints()[mimic.leader_joint].name + " (<mimic>: " +
+                       ShortestText(mimic.multiplier) + " * " + robot.joints()[mimic.leader_joint].name + " + " +
+                       ShortestText(mimic.offset) + " = " + FixedText(follows, 6) + unit + "), got " +
+                       FixedText(q(joint.q_index), 6) + unit + "; set its leader instead");
+    }
+  }
 }
 
 SceneState::SceneState(LoadedScene loaded)
@@ -75,6 +94,7 @@ SceneState::SceneState(LoadedScene loaded)
 
 void SceneState::SetPositions(const Eigen::VectorXd& q) {
   CheckPositionLimits(robot_, q);
+  CheckMimicPositions(robot_, q);
   q_ = q;
 }
 
@@ -95,8 +115,14 @@ const Joint& SceneState::SettableJoint(std::string_view joint_name) const {
 void SceneState::SetJointPosition(std::string_view joint_name, double position) {
   const Joint& joint = SettableJoint(joint_name);
   if (joint.q_index < 0) throw InputError("joint " + joint.name + " is fixed");
+  if (joint.mimic) {
+    throw InputError("joint " + joint.name + " follows " + robot_.joints()[joint.mimic->leader_joint].name +
+                     " (<mimic>); set " + robot_.joints()[joint.mimic->leader_joint].name + " instead");
+  }
+  if (!std::isfinite(position)) throw InputError("joint " + joint.name + " position must be finite");
   Eigen::VectorXd q = q_;
   q(joint.q_index) = position;
+  robot_.ApplyMimic(q);  // its followers move with it
   SetPositions(q);
 }
 

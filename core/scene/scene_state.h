@@ -27,9 +27,11 @@ class SceneState {
   // Current joint positions, one per movable joint.
   const Eigen::VectorXd& q() const { return q_; }
 
-  // Throws LimitError naming the first joint outside its limits, InputError for a wrong size or NaN.
+  // Throws LimitError naming the first joint outside its limits, InputError for a wrong size or NaN,
+  // or for a follower's entry that is not its leader's image (CheckMimicPositions).
   void SetPositions(const Eigen::VectorXd& q);
-  // Throws InputError for an unknown or fixed joint, LimitError outside the limits.
+  // Throws InputError for an unknown, fixed or mimic joint, LimitError outside the limits (its
+  // followers' included). The followers move with it.
   void SetJointPosition(std::string_view joint_name, double position);
   // The joint of that name; InputError for an unknown one, listing the movable joints (and the
   // nearest name).
@@ -46,10 +48,13 @@ class SceneState {
   Eigen::VectorXd q_;
 };
 
-// The scene's initial joint positions (robot.initial_positions; unlisted joints 0), one per
-// movable joint of `robot`. Throws InputError for a joint the robot does not have.
+// The scene's initial joint positions (robot.initial_positions; unlisted joints 0, followers
+// from their leaders), one per movable joint of `robot`. Throws InputError for a joint the robot
+// does not have.
 Eigen::VectorXd InitialPositions(const Scene& scene, const RobotModel& robot);
 
+// Throws InputError when a follower's entry of q is not multiplier · leader + offset (within 1e-9).
+void CheckMimicPositions(const RobotModel& robot, const Eigen::VectorXd& q);
 // Throws LimitError when q(i) lies outside joint i's position limits (tolerance 1e-12).
 void CheckPositionLimits(const RobotModel& robot, const Eigen::VectorXd& q);
 // Throws InputError unless the pose is finite and within kMaxSceneDistance_m of the origin.

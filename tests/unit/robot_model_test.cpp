@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -234,9 +235,53 @@ TEST(RobotModelTest, TreeNotes) {
       "skipped 2 top-level <gazebo> elements (first at line 59)",
       "skipped top-level <transmission> element (line 61)",
       "link base: mesh collision skipped (package://tree/meshes/base.stl)",
-      "joint d_prism: <mimic> of b_rev ignored (it moves independently)",
   };
   EXPECT_EQ(model.notes(), expected);
+}
+
+TEST(RobotModelTest, MimicIsRecorded) {
+  const RobotModel model = RobotModel::FromUrdfString(kTreeUrdf, "tree.urdf");
+  EXPECT_TRUE(model.has_mimic_joints());
+  const Joint& slider = model.joints()[model.GetJointIndex("d_prism")];
+  ASSERT_TRUE(slider.mimic.has_value());
+  EXPECT_EQ(slider.mimic->leader_joint, model.GetJointIndex("b_rev"));
+  EXPECT_EQ(slider.mimic->leader_q_index, model.joints()[model.GetJointIndex("b_rev")].q_index);
+  EXPECT_EQ(slider.mimic->multiplier, 1.0);
+  EXPECT_EQ(slider.mimic->offset, 0.0);
+  EXPECT_FALSE(model.joints()[model.GetJointIndex("b_rev")].mimic.has_value());
+  const RobotModel geared = RobotModel::FromUrdfString(
+      TreeWith("<mimic joint=\"b_rev\" multiplier=\"1\"/>", "<mimic joint=\"b_rev\" multiplier=\"-0.5\" offset=\"0.2\"/>"),
+      "tree.urdf");
+  const Joint& geared_slider = geared.joints()[geared.GetJointIndex("d_prism")];
+  ASSERT_TRUE(geared_slider.mimic.has_value());
+  EXPECT_EQ(geared_slider.mimic->multiplier, -0.5);
+  EXPECT_EQ(geared_slider.mimic->offset, 0.2);
+  // q: a_cont, b_rev, d_prism. ApplyMimic writes the follower's entry from its leader.
+  Eigen::VectorXd q = (Eigen::VectorXd(3) << 0.3, 0.4, 9.0).finished();
+  geared.ApplyMimic(q);
+  EXPECT_EQ(q, (Eigen::VectorXd(3) << 0.3, 0.4, -0.5 * 0.4 + 0.2).finished());
+  Eigen::VectorXd qd = (Eigen::VectorXd(3) << 0.3, 0.4, 9.0).finished();
+  geared.ApplyMimicToRates(qd);
+  EXPECT_EQ(qd, (Eigen::VectorXd(3) << 0.3, 0.4, -0.5 * 0.4).finished());
+  EXPECT_FALSE(RobotModel::FromUrdfFile(IiwaPath()).has_mimic_joints());
+}
+
+// Drake's contact-point idiom: a sphere of radius 0 is skipped with a note, collision or visual.
+TEST(RobotModelTest, ZeroRadiusSpheresAreSkippedWithANote) {
+  const RobotModel model = RobotModel::FromUrdfString(
+      TreeWith("<collision>\n      <geometry><sphere radius=\"0.07\"/></geometry>\n    </collision>",
+               "<collision><origin xyz=\"0.1 0 0\"/><geometry><sphere radius=\"0\"/></geometry></collision>"
+               "<visual><geometry><sphere radius=\"0.0\"/></geometry></visual>"),
+      "tree.urdf");
+  const std::vector<CollisionShape>& shapes = model.links()[0].collisions;
+  ASSERT_EQ(shapes.size(), 2u);  // the box and the cylinder; the mesh and the point are skipped
+  EXPECT_EQ(shapes[0].type, ShapeType::kBox);
+  EXPECT_EQ(shapes[1].type, ShapeType::kCylinder);
+  EXPECT_TRUE(model.links()[0].visuals.empty());
+  const std::vector<std::string>& notes = model.notes();
+  EXPECT_NE(std::find(notes.begin(), notes.end(), "link base: collision sphere of radius 0 (a contact point) skipped"),
+            notes.end());
+  EXPECT_NE(std::find(notes.begin(), notes.end(), "link base: visual sphere of radius 0 skipped"), notes.end());
 }
 
 TEST(RobotModelTest, MeshVisualIsKeptByNameOnly) {
@@ -391,6 +436,71 @@ TEST(RobotModelErrorTest, BadLinks) {
                        "link 'base' collision box size must be positive"));
   EXPECT_TRUE(Contains(ParseError(TreeWith("<link name=\"tool\"/>", "<link name=\"tool\"/><link name=\"tool\"/>")).what(),
                        "link 'tool' is not unique"));
+}
+
+TEST(RobotModelErrorTest, BadMimics) {
+  const std::string mimic = "<mimic joint=\"b_rev\" multiplier=\"1\"/>";
+  EXPECT_STREQ(ParseError(TreeWith(mimic, "<mimic joint=\"ghost\"/>")).what(),
+               "bad.urdf:50: invalid URDF: joint 'd_prism' mimics 'ghost', which is not a joint of the robot");
+  EXPECT_STREQ(ParseError(TreeWith(mimic, "<mimic joint=\"c_fixed\"/>")).what(),
+               "bad.urdf:50: invalid URDF: joint 'd_prism' mimics 'c_fixed', which is fixed");
+  EXPECT_STREQ(ParseError(TreeWith(mimic, "<mimic joint=\"d_prism\"/>")).what(),
+               "bad.urdf:50: invalid URDF: joint 'd_prism' mimics itself");
+  // A chain of mimics: b_rev follows a_cont, d_prism follows b_rev.
+  EXPECT_STREQ(ParseError(TreeWith("<limit lower=\"-1\" upper=\"2\" velocity=\"3\" effort=\"4\"/>",
+                                   "<limit lower=\"-1\" upper=\"2\" velocity=\"3\" effort=\"4\"/><mimic joint=\"a_cont\"/>"))
+                   .what(),
+               "bad.urdf:50: invalid URDF: joint 'd_prism' mimics 'b_rev', which itself mimics 'a_cont'; a leader "
+               "must move independently");
+  EXPECT_STREQ(ParseError(TreeWith("<origin xyz=\"0 0 0.2\" rpy=\"0 0 0\"/>",
+                                   "<origin xyz=\"0 0 0.2\" rpy=\"0 0 0\"/><mimic joint=\"b_rev\"/>"))
+                   .what(),
+               "bad.urdf:44: invalid URDF: joint 'c_fixed' is fixed but has a <mimic>");
+}
+
+// urdfdom returns a link it could not read with what it had so far (mass 0, no collisions).
+TEST(RobotModelErrorTest, UrdfdomMessagesAboutAReturnedLinkAreErrors) {
+  EXPECT_STREQ(ParseError(TreeWith("<mass value=\"2.5\"/>", "<mass value=\"nan\"/>")).what(),
+               "bad.urdf:4: invalid URDF: link 'base' could not be read (urdfdom: Inertial: mass [nan] is not a float; "
+               "Could not parse inertial element for Link [base])");
+  EXPECT_STREQ(ParseError(TreeWith("<mass value=\"2.5\"/>", "")).what(),
+               "bad.urdf:4: invalid URDF: link 'base' could not be read (urdfdom: Inertial element must have a mass "
+               "element; Could not parse inertial element for Link [base])");
+  EXPECT_TRUE(Contains(ParseError(TreeWith("ixx=\"0.4\"", "ixx=\"0.4kg\"")).what(),
+                       "bad.urdf:4: invalid URDF: link 'base' could not be read (urdfdom: Inertial: inertia element ixx "
+                       "is not a valid double"));
+  EXPECT_TRUE(Contains(ParseError(TreeWith("iyz=\"0.03\" ", "")).what(), "link 'base' could not be read"));
+  // A geometry urdfdom cannot read drops the link's collisions.
+  const ModelError geometry = ParseError(TreeWith("<sphere radius=\"0.07\"/>", "<sphere/>"));
+  EXPECT_TRUE(Contains(geometry.what(), "bad.urdf:4: invalid URDF: link 'base' could not be read (urdfdom: Sphere shape "
+                                        "must have a radius attribute"))
+      << geometry.what();
+}
+
+TEST(RobotModelErrorTest, InertiaMustBePhysicallyValid) {
+  const std::string inertia = "<inertia ixx=\"0.4\" ixy=\"0.01\" ixz=\"0.02\" iyy=\"0.5\" iyz=\"0.03\" izz=\"0.6\"/>";
+  const auto with = [&](const std::string& mass, const std::string& values) {
+    return TreeWith("<mass value=\"2.5\"/>\n      " + inertia, "<mass value=\"" + mass + "\"/><inertia " + values + "/>");
+  };
+  EXPECT_STREQ(ParseError(with("1", "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.05\"")).what(),
+               "bad.urdf:4: invalid URDF: link 'base' inertia breaks the triangle inequality: principal moments 0.01, "
+               "0.02, 0.05 kg·m² (the two smaller must add up to at least the largest) (ixx 0.01, iyy 0.02, izz 0.05, "
+               "ixy 0, ixz 0, iyz 0 kg·m²)");
+  EXPECT_STREQ(ParseError(with("1", "ixx=\"0.01\" ixy=\"0.02\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"")).what(),
+               "bad.urdf:4: invalid URDF: link 'base' inertia is not positive definite: principal moments -0.01, 0.01, "
+               "0.03 kg·m² (ixx 0.01, iyy 0.01, izz 0.01, ixy 0.02, ixz 0, iyz 0 kg·m²)");
+  EXPECT_TRUE(Contains(ParseError(with("1", "ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"")).what(),
+                       "link 'base' inertia is not positive definite: principal moments 0, 0, 0 kg·m²"));
+  EXPECT_TRUE(Contains(ParseError(with("1", "ixx=\"-0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"")).what(),
+                       "link 'base' inertia is not positive definite"));
+  EXPECT_STREQ(ParseError(with("0", "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"")).what(),
+               "bad.urdf:4: invalid URDF: link 'base' has mass 0 but a nonzero inertia (ixx 0.01, iyy 0.01, izz 0.01, "
+               "ixy 0, ixz 0, iyz 0 kg·m²)");
+  // Valid: a massless frame, and a thin plate exactly on the boundary (0.01 + 0.1 = 0.11).
+  EXPECT_NO_THROW(RobotModel::FromUrdfString(
+      with("0", "ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\""), "ok.urdf"));
+  EXPECT_NO_THROW(RobotModel::FromUrdfString(
+      with("2", "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.11\""), "ok.urdf"));
 }
 
 TEST(RobotModelErrorTest, TreeStructure) {

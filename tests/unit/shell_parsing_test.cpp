@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
+#include "core/physics/physics_world.h"
 #include "core/text/closest_word.h"
 #include "shell/command_table.h"
 #include "shell/format.h"
@@ -154,6 +155,15 @@ TEST(CommandTableTest, TheShellsTableIsConsistent) {
                            "set platform pose", "fk", "jacobian", "echo", "source", "quit"}) {
     EXPECT_NE(table.Find(name), nullptr) << name;
   }
+}
+
+// The help states the default the world really starts with (it said 50 while the code used 200).
+TEST(CommandTableTest, SolverIterationsHelpGivesTheRealDefault) {
+  const CommandTable table = BuildCommandTable();
+  const Command* command = table.Find("set solver iterations");
+  ASSERT_NE(command, nullptr);
+  const std::string expected = "(default " + std::to_string(PhysicsSettings{}.solver_iterations) + ")";
+  EXPECT_NE(command->summary.find(expected), std::string::npos) << command->summary;
 }
 
 // An offending word is echoed at most ~80 bytes (a 10 MB word was echoed whole) and without
