@@ -3,7 +3,8 @@ include(GoogleTest)
 
 # Unit tests for core: every tests/unit/*_test.cpp. RINGTOSS_SOURCE_DIR lets tests find scenes/.
 file(GLOB RINGTOSS_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
-add_executable(ringtoss_unit_tests ${RINGTOSS_UNIT_TESTS})
+# The golden comparer's logic is tested there too.
+add_executable(ringtoss_unit_tests ${RINGTOSS_UNIT_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_compare.cpp)
 # librsvg rasterises the SVG plots in plot_test.cpp: an independent renderer, for the tests only.
 pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)
 target_link_libraries(ringtoss_unit_tests PRIVATE ringtoss_core ringtoss_shell GTest::gtest_main PkgConfig::RSVG)

@@ -1,4 +1,5 @@
-# Runs one golden case (see CMakeLists.txt). -DRINGTOSS=exe -DCASE=path [-DUPDATE=ON]
+# Runs one golden case (see CMakeLists.txt). -DRINGTOSS=exe -DCASE=path -DCOMPARE=golden_compare
+# -DTOLERANCES=tolerances.txt [-DUPDATE=ON]
 get_filename_component(case_dir ${CASE} DIRECTORY)
 get_filename_component(case_file ${CASE} NAME)
 string(REGEX REPLACE "\\.(rts|yaml)$" "" case_stem ${CASE})
@@ -16,8 +17,36 @@ execute_process(COMMAND ${command}
                 RESULT_VARIABLE actual_status
                 TIMEOUT 120)
 
+# stdout may differ from the expected file within the tolerance table (golden_compare); stderr and
+# the status must match exactly. Returns TRUE in ${result} when it matches; the reason in ${why}.
+function(stdout_matches expected_file actual result why)
+  string(MAKE_C_IDENTIFIER "${CASE}" case_id)
+  set(actual_file ${CMAKE_CURRENT_BINARY_DIR}/compared-${case_id}.stdout)
+  file(WRITE ${actual_file} "${actual}")
+  execute_process(COMMAND ${COMPARE} ${TOLERANCES} ${expected_file} ${actual_file}
+                  RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)
+  file(REMOVE ${actual_file})
+  if(status STREQUAL "0")
+    set(${result} TRUE PARENT_SCOPE)
+  else()
+    set(${result} FALSE PARENT_SCOPE)
+  endif()
+  set(${why} "${output}" PARENT_SCOPE)
+endfunction()
+
 if(UPDATE)
-  file(WRITE ${case_stem}.stdout "${actual_stdout}")
+  # An expected stdout the new output matches within the tolerances stays as it is: a change in
+  # the last digits of the physics rewrites no file.
+  set(keep_stdout FALSE)
+  if(EXISTS ${case_stem}.stdout)
+    file(READ ${case_stem}.stdout expected_stdout)
+    if(NOT expected_stdout STREQUAL actual_stdout)
+      stdout_matches(${case_stem}.stdout "${actual_stdout}" keep_stdout why)
+    endif()
+  endif()
+  if(NOT keep_stdout)
+    file(WRITE ${case_stem}.stdout "${actual_stdout}")
+  endif()
   file(WRITE ${case_stem}.stderr "${actual_stderr}")
   file(WRITE ${case_stem}.status "${actual_status}\n")
   return()
@@ -54,6 +83,14 @@ foreach(stream stdout stderr status)
     set(actual "${actual_status}\n")
   else()
     set(actual "${actual_${stream}}")
+  endif()
+  if(NOT actual STREQUAL expected AND stream STREQUAL "stdout")
+    stdout_matches(${expected_file} "${actual}" within why)
+    if(within)
+      message(STATUS "${case_file}: stdout matches ${expected_file} within tests/golden/tolerances.txt")
+      continue()
+    endif()
+    message(SEND_ERROR "${case_file}: ${why}")
   endif()
   if(NOT actual STREQUAL expected)
     string(MAKE_C_IDENTIFIER "${CASE}" case_id)

@@ -35,6 +35,8 @@ constexpr double kG = 9.81;
 
 // Pendulum about y: massless link `arm` carries, by a fixed joint, a bob at (0, 0, −0.7) whose
 // inertial frame is turned 90° about z, so the bob's ixx (0.04) is the moment about the joint axis.
+// (The other two moments differ so that the turn matters; all three obey the triangle inequality,
+// which the loader requires.)
 constexpr double kPendulumMass = 2.5;
 constexpr double kPendulumLength = 0.7;
 constexpr double kPendulumIyy = 0.04;
@@ -55,7 +57,7 @@ constexpr const char* kPendulumUrdf = R"(<robot name="pendulum">
     <inertial>
       <origin xyz="0 0 -0.35" rpy="0 0 1.5707963267948966"/>
       <mass value="2.5"/>
-      <inertia ixx="0.04" ixy="0" ixz="0" iyy="0.09" iyz="0" izz="0.02"/>
+      <inertia ixx="0.04" ixy="0" ixz="0" iyy="0.055" iyz="0" izz="0.02"/>
     </inertial>
   </link>
 </robot>
@@ -77,7 +79,7 @@ constexpr const char* kLiftUrdf = R"(<robot name="lift">
     <inertial>
       <origin xyz="0.2 -0.1 0.05" rpy="0.3 0.2 0.1"/>
       <mass value="3"/>
-      <inertia ixx="0.02" ixy="0.001" ixz="0" iyy="0.03" iyz="0" izz="0.01"/>
+      <inertia ixx="0.02" ixy="0.001" ixz="0" iyy="0.03" iyz="0" izz="0.015"/>
     </inertial>
   </link>
 </robot>
