@@ -51,22 +51,26 @@ TEST(GoldenCompareTest, RealTableOnTheTossGolden) {
   const std::vector<KeyTolerance> table =
       ParseTolerances(ReadFile(kGoldenDir + "tolerances.txt"), "tolerances.txt");
   const std::string toss = ReadFile(kGoldenDir + "toss.stdout");
-  ASSERT_NE(toss.find("\nlanding_point_m: -0.001058 0.700128 0.250000\n"), std::string::npos)
-      << "the test alters this line of toss.stdout";
+  // The first landing point (the ideal grasp's), whatever its digits are now.
+  const std::size_t at = toss.find("\nlanding_point_m: ");
+  ASSERT_NE(at, std::string::npos) << "the test alters the first landing_point_m line of toss.stdout";
+  const std::size_t begin = at + std::string("\nlanding_point_m: ").size();
+  const std::string line = toss.substr(begin, toss.find('\n', begin) - begin);
+  double x = 0, y = 0, z = 0;
+  ASSERT_EQ(std::sscanf(line.c_str(), "%lf %lf %lf", &x, &y, &z), 3) << line;
   EXPECT_EQ(FirstMismatch(toss, toss, table), std::nullopt);
 
   const double tolerance = TableEntry(table, "landing_point_m").absolute;
   ASSERT_GE(tolerance, 2e-6) << "the alterations below are in the 6th decimal";
-  // Within: the y of the real grasp's landing point (the second landing_point_m line counts too,
-  // since WithLine alters the first one, the ideal grasp's).
-  const std::string within = WithLine(toss, "landing_point_m", "-0.000019 " + Fixed6(0.699983 + 0.5 * tolerance) + " 0.250000");
+  // Within: half the tolerance on y passes.
+  const std::string within = WithLine(toss, "landing_point_m", Fixed6(x) + " " + Fixed6(y + 0.5 * tolerance) + " " + Fixed6(z));
   EXPECT_EQ(FirstMismatch(toss, within, table), std::nullopt);
   // Beyond: twice the tolerance fails, naming the line.
-  const std::string beyond = WithLine(toss, "landing_point_m", "-0.000019 " + Fixed6(0.699983 + 2.0 * tolerance) + " 0.250000");
+  const std::string beyond = WithLine(toss, "landing_point_m", Fixed6(x) + " " + Fixed6(y + 2.0 * tolerance) + " " + Fixed6(z));
   const std::optional<std::string> mismatch = FirstMismatch(toss, beyond, table);
   ASSERT_TRUE(mismatch.has_value());
   EXPECT_NE(mismatch->find("differs by more than the tolerance"), std::string::npos) << *mismatch;
-  EXPECT_NE(mismatch->find("-landing_point_m: -0.000019 0.699983 0.250000"), std::string::npos) << *mismatch;
+  EXPECT_NE(mismatch->find("-landing_point_m: " + line), std::string::npos) << *mismatch;
 }
 
 TEST(GoldenCompareTest, TextAndUntoleratedKeysStayExact) {
@@ -78,7 +82,7 @@ TEST(GoldenCompareTest, TextAndUntoleratedKeysStayExact) {
   EXPECT_TRUE(FirstMismatch(toss, WithLine(toss, "circle.radius_m", "0.650001"), table).has_value());
   // Words of a tolerated line must match.
   EXPECT_TRUE(FirstMismatch(toss, WithLine(toss, "over_peg", "no"), table).has_value());
-  EXPECT_TRUE(FirstMismatch(toss, WithLine(toss, "landing_point_m", "-0.000019 0.699983"), table).has_value());
+  EXPECT_TRUE(FirstMismatch(toss, WithLine(toss, "landing_point_m", "0.000000 0.700000"), table).has_value());
   // Lines added, removed, or a final newline lost.
   EXPECT_TRUE(FirstMismatch(toss, toss + "extra\n", table).has_value());
   EXPECT_TRUE(FirstMismatch(toss, toss.substr(0, toss.size() - 1), table).has_value());
