@@ -304,7 +304,11 @@ TEST(InverseDynamicsTest, IiwaSatisfiesLagrangeEquations) {
     const VectorXd q = RandomPositions(model, rng);
     const VectorXd qd = RandomVelocities(model, rng);
     const VectorXd qdd = RandomAccelerations(n, 10.0, rng);
-    const VectorXd tau = dynamics.Compute(q, qd, qdd, gravity_W) - dynamics.GravityTorques(q, gravity_W);
+    // Compute's result is a reference into the solver, which GravityTorques overwrites: copy it
+    // first (in one expression the order is unspecified; clang evaluated Compute first and the
+    // test compared g - g with the true torques).
+    const VectorXd tau_total = dynamics.Compute(q, qd, qdd, gravity_W);
+    const VectorXd tau = tau_total - dynamics.GravityTorques(q, gravity_W);
     const double scale = tau.cwiseAbs().maxCoeff() + 1e-3;
     for (int i = 0; i < n; ++i) {
       const double d_momentum_dt = Derivative(
