@@ -336,9 +336,8 @@ void TrialsCommand(CommandContext& c) {
   }
   if (file) {
     options.on_trial_done = [&](std::size_t index, const TrialRecord& record) {
-      Scene moved = state.scene();
-      MoveTarget(moved, record.offset);
-      file->Append(TrialJson(index, record, TargetPosition(moved)));
+      const Eigen::Vector3d p_WTarget = PointAtOffset(state.scene(), TargetPosition(state.scene()), record.offset);
+      file->Append(TrialJson(index, record, p_WTarget));
     };
   }
 

@@ -105,7 +105,6 @@ TrialsResult RunTrials(const Scene& scene, const RobotModel& robot, const Eigen:
   }
   std::mutex done_mutex;
   std::atomic<bool> stop{false};  // on_trial_done threw: start no more trials
-  std::vector<char> ran(to_run.size(), 0);
   const ParallelOutcome outcome = ParallelFor(
       to_run.size(),
       [&](std::size_t k) {
@@ -115,8 +114,7 @@ TrialsResult RunTrials(const Scene& scene, const RobotModel& robot, const Eigen:
         MoveTarget(trial_scene, offsets[i]);
         TrialRecord& record = result.trials[i];
         record.result = RunTossTrial(trial_scene, robot, q_start, setup);
-        record.done = true;
-        ran[k] = 1;
+        record.done = true;  // the callback's view; kept below only if the task ended normally
         if (options.on_trial_done) {
           const std::lock_guard lock(done_mutex);
           try {
@@ -130,7 +128,8 @@ TrialsResult RunTrials(const Scene& scene, const RobotModel& robot, const Eigen:
       control);
   for (std::size_t k = 0; k < to_run.size(); ++k) {
     if (outcome.errors[k]) std::rethrow_exception(outcome.errors[k]);
-    result.trials[to_run[k]].done = ran[k] != 0 && outcome.done[k] != 0;
+    TrialRecord& record = result.trials[to_run[k]];
+    record.done = record.done && outcome.done[k] != 0;
   }
   result.cancelled = outcome.cancelled;
   return result;

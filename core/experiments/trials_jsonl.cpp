@@ -400,7 +400,7 @@ TrialsFileAppender::TrialsFileAppender(const std::filesystem::path& path, const 
     }
   } else {
     try {
-      WriteLine(TrialsRunJson(run));
+      Append(TrialsRunJson(run));
     } catch (...) {
       ::close(fd_);
       throw;
@@ -412,9 +412,7 @@ TrialsFileAppender::~TrialsFileAppender() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void TrialsFileAppender::Append(const std::string& line) { WriteLine(line); }
-
-void TrialsFileAppender::WriteLine(const std::string& line) {
+void TrialsFileAppender::Append(const std::string& line) {
   const std::string text = line + "\n";
   std::size_t written = 0;
   while (written < text.size()) {

@@ -71,7 +71,6 @@ class TrialsFileAppender {
   void Append(const std::string& line);  // throws InputError with the reason when the write fails
 
  private:
-  void WriteLine(const std::string& line);
   std::filesystem::path path_;
   int fd_ = -1;
 };
