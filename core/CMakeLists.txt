@@ -13,7 +13,7 @@ set(RINGTOSS_LAYERS
   "parallel    :"
   "model       : errors text"
   "kinematics  : errors model"
-  "dynamics    : errors model"
+  "dynamics    : errors kinematics model"
   "scene       : errors math model text"
   "trajectory  : errors model text"
   "flight      : errors scene"

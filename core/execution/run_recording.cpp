@@ -6,7 +6,7 @@
 namespace ringtoss {
 namespace {
 
-int LinkIndex(const RobotModel& robot, const std::string& body, const std::string& link) {
+int RecordedLinkIndex(const RobotModel& robot, const std::string& body, const std::string& link) {
   if (body != "robot" || link.empty()) return -1;
   return robot.FindLink(link).value_or(-1);
 }
@@ -34,8 +34,8 @@ void RunRecorder::Record(const PhysicsWorld& world) {
     RecordedContact r;
     r.body_a = ParseSceneBody(c.body_a);
     r.body_b = ParseSceneBody(c.body_b);
-    r.link_a = LinkIndex(robot_, c.body_a, c.link_a);
-    r.link_b = LinkIndex(robot_, c.body_b, c.link_b);
+    r.link_a = RecordedLinkIndex(robot_, c.body_a, c.link_a);
+    r.link_b = RecordedLinkIndex(robot_, c.body_b, c.link_b);
     r.p_W = c.p_W;
     r.normal_W = c.normal_W;
     r.normal_force_N = c.normal_force_N;

@@ -20,15 +20,16 @@ using Eigen::VectorXd;
 constexpr double kAtLimit = 1e-12;
 
 std::vector<int> ChainOf(const RobotModel& model, int link) {
+  const MultibodyModel& bodies = model.multibody();
+  std::vector<BodyIndex> path;
+  bodies.PathTo(bodies.body_of_link(LinkIndex(link)), path);
   std::vector<int> chain;
-  for (int j = model.links()[link].parent_joint; j >= 0;) {
-    const Joint& joint = model.joints()[j];
-    if (joint.q_index >= 0) {
-      // A follower is moved through its leader (whose Jacobian column carries it).
-      const int k = joint.mimic ? joint.mimic->leader_q_index : joint.q_index;
-      if (std::find(chain.begin(), chain.end(), k) == chain.end()) chain.push_back(k);
-    }
-    j = model.links()[joint.parent_link].parent_joint;
+  // From the link down to the root, then reversed: each entry where it first moves the link.
+  for (auto b = path.rbegin(); b != path.rend(); ++b) {
+    // A follower is moved through its leader (whose Jacobian column carries it).
+    const MultibodyBody& body = bodies.body(*b);
+    const int k = body.follows ? body.follows->leader.value : body.q.value;
+    if (std::find(chain.begin(), chain.end(), k) == chain.end()) chain.push_back(k);
   }
   std::reverse(chain.begin(), chain.end());
   return chain;

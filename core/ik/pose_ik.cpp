@@ -29,7 +29,7 @@
 #include <string>
 
 #include "core/errors.h"
-#include "core/kinematics/kinematics.h"
+#include "core/kinematics/multibody_kinematics.h"
 
 namespace ringtoss {
 namespace {
@@ -86,14 +86,6 @@ void CheckOptions(const PoseIkOptions& o) {
   if (!orientation && !(o.position_weights.array() > 0.0).any()) throw InputError("IK weights are all 0");
 }
 
-// One movable joint of the chain, with the fixed transforms before it folded into X_PJ.
-struct ChainJoint {
-  JointType type = JointType::kRevolute;
-  Isometry3d X_PJ = Isometry3d::Identity();  // joint frame in the previous movable joint's child
-  Vector3d axis_J = Vector3d::UnitZ();
-  int z_axis = 0;  // +1 / -1: the axis is ±z (every iiwa joint), 0: general
-};
-
 }  // namespace
 
 const char* IkAlgorithmName(IkAlgorithm algorithm) {
@@ -119,8 +111,11 @@ struct PoseIkSolver::Impl {
   IkFrame frame;
   Isometry3d X_WB = Isometry3d::Identity();
   std::vector<int> chain;  // q indices, root first
-  std::vector<ChainJoint> joints;  // the chain's movable joints, root first; joints[0].X_PJ includes X_WB
-  Isometry3d X_tail = Isometry3d::Identity();  // F in the last movable joint's child link
+  std::vector<BodyIndex> path;  // the chain's bodies in RobotModel::multibody(), root first
+  Isometry3d X_tail = Isometry3d::Identity();  // F in the frame of the body that carries it
+  // Scratch of ChainKinematics: the whole q (the chain's entries written from x) and the walks'.
+  mutable VectorXd q_work;
+  mutable MultibodyData data;
   std::vector<double> lower, upper;
   VectorXd nominal;        // full q
   std::array<nlopt_opt, kAlgorithmCount> opts{};
@@ -198,59 +193,17 @@ struct PoseIkSolver::Impl {
 
   // Forward kinematics of F and, when J is not null, its geometric Jacobian over the chain (rows
   // 0..2 linear velocity of F's origin, 3..5 angular velocity, world frame): the same quantities
-  // as ComputeLinkPose · X_LF and ComputeGeometricJacobian, in one pass down the chain, without
-  // allocating (the tests check them against those functions).
+  // as ComputeLinkPose · X_LF and ComputeGeometricJacobian, by the same walk down the chain,
+  // without allocating (the tests check them against those functions).
   Isometry3d ChainKinematics(const double* x, Jacobian* J) const {
-    Matrix3d R = Matrix3d::Identity();
-    Vector3d p = Vector3d::Zero();
-    const std::size_t n = joints.size();
-    std::array<Vector3d, kMaxChain> origin, axis;
-    for (std::size_t k = 0; k < n; ++k) {
-      const ChainJoint& j = joints[k];
-      p += R * j.X_PJ.translation();
-      const Matrix3d R_WJ = R * j.X_PJ.linear();
-      if (j.type == JointType::kPrismatic) {
-        axis[k] = R_WJ * j.axis_J;
-        p += x[k] * axis[k];
-        R = R_WJ;
-        continue;
-      }
-      const double c = std::cos(x[k]);
-      const double sn = std::sin(x[k]);
-      origin[k] = p;
-      if (j.z_axis != 0) {
-        const double sz = j.z_axis > 0 ? sn : -sn;
-        R.col(0) = c * R_WJ.col(0) + sz * R_WJ.col(1);
-        R.col(1) = c * R_WJ.col(1) - sz * R_WJ.col(0);
-        R.col(2) = R_WJ.col(2);
-        axis[k] = j.z_axis > 0 ? R_WJ.col(2) : Vector3d(-R_WJ.col(2));
-      } else {
-        const Vector3d& a = j.axis_J;
-        const double v = 1.0 - c;
-        Matrix3d R_JC;
-        R_JC << c + a.x() * a.x() * v, a.x() * a.y() * v - a.z() * sn, a.x() * a.z() * v + a.y() * sn,  //
-            a.y() * a.x() * v + a.z() * sn, c + a.y() * a.y() * v, a.y() * a.z() * v - a.x() * sn,      //
-            a.z() * a.x() * v - a.y() * sn, a.z() * a.y() * v + a.x() * sn, c + a.z() * a.z() * v;
-        R = R_WJ * R_JC;
-        axis[k] = R_WJ * a;
-      }
-    }
-    Isometry3d X_WF;
-    X_WF.linear() = R * X_tail.linear();
-    X_WF.translation() = p + R * X_tail.translation();
-    X_WF.makeAffine();
+    const MultibodyModel& bodies = model->multibody();
+    for (std::size_t k = 0; k < chain.size(); ++k) q_work(chain[k]) = x[k];
+    UpdatePoses(bodies, q_work, Followers::kTrackLeader, X_WB, path, data);
+    const Isometry3d X_WF = data.X_WC[path.back().value] * X_tail;
     if (J != nullptr) {
-      J->resize(6, static_cast<Eigen::Index>(n));
-      const Vector3d p_WF = X_WF.translation();
-      for (std::size_t k = 0; k < n; ++k) {
-        const auto col = static_cast<Eigen::Index>(k);
-        if (joints[k].type == JointType::kPrismatic) {
-          J->col(col).head<3>() = axis[k];
-          J->col(col).tail<3>().setZero();
-        } else {
-          J->col(col).head<3>() = axis[k].cross(p_WF - origin[k]);
-          J->col(col).tail<3>() = axis[k];
-        }
+      J->resize(6, static_cast<Eigen::Index>(path.size()));
+      for (std::size_t k = 0; k < path.size(); ++k) {
+        J->col(static_cast<Eigen::Index>(k)) = JointMotion_W(bodies, data, path[k], X_WF.translation());
       }
     }
     return X_WF;
@@ -392,32 +345,18 @@ PoseIkSolver::PoseIkSolver(const RobotModel& model, const IkFrame& frame, const 
   m.model = &model;
   m.frame = frame;
   m.X_WB = X_WB;
-  std::vector<int> path;  // joints from the root to the link, movable or fixed
-  for (int j = model.links()[frame.link].parent_joint; j >= 0; j = model.links()[model.joints()[j].parent_link].parent_joint) {
-    path.push_back(j);
-  }
-  std::reverse(path.begin(), path.end());
-  Isometry3d pending = X_WB;  // fixed transforms not yet folded into a movable joint
-  for (int j : path) {
-    const Joint& joint = model.joints()[j];
-    if (joint.q_index < 0) {
-      pending = pending * joint.X_PJ;
-      continue;
-    }
+  const MultibodyModel& bodies = model.multibody();
+  const BodyIndex body = bodies.body_of_link(LinkIndex(frame.link));
+  bodies.PathTo(body, m.path);
+  for (const BodyIndex b : m.path) {
     // Its chain has one unknown per joint; a follower is not one.
+    const Joint& joint = model.joints()[model.movable_joints()[bodies.body(b).q.value]];
     if (joint.mimic) {
       throw InputError("pose IK does not solve through mimic joint " + joint.name + " (it follows " +
                        model.joints()[joint.mimic->leader_joint].name + "), which moves link " +
                        model.links()[frame.link].name);
     }
-    ChainJoint c;
-    c.type = joint.type;
-    c.X_PJ = pending * joint.X_PJ;
-    c.axis_J = joint.axis_J;
-    if (joint.axis_J.x() == 0.0 && joint.axis_J.y() == 0.0) c.z_axis = joint.axis_J.z() > 0.0 ? 1 : -1;
-    m.joints.push_back(c);
-    m.chain.push_back(joint.q_index);
-    pending = Isometry3d::Identity();
+    m.chain.push_back(bodies.body(b).q.value);
   }
   if (m.chain.empty()) {
     throw InputError("no movable joint moves link " + model.links()[frame.link].name + ": nothing for IK to solve");
@@ -426,7 +365,9 @@ PoseIkSolver::PoseIkSolver(const RobotModel& model, const IkFrame& frame, const 
     throw InputError("IK takes chains of at most " + std::to_string(kMaxChain) + " joints, link " +
                      model.links()[frame.link].name + " has " + std::to_string(m.chain.size()));
   }
-  m.X_tail = pending * frame.X_LF;
+  m.X_tail = bodies.X_BL(LinkIndex(frame.link)) * frame.X_LF;
+  m.q_work = VectorXd::Zero(model.num_positions());
+  m.data = MultibodyData(bodies);
   const VectorXd lo = model.lower_limits(), hi = model.upper_limits();
   for (int i : m.chain) {
     m.lower.push_back(lo(i));

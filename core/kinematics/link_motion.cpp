@@ -1,10 +1,10 @@
 #include "core/kinematics/link_motion.h"
 
 #include <string>
-#include <vector>
 
 #include "core/errors.h"
 #include "core/kinematics/kinematics.h"
+#include "core/kinematics/multibody_kinematics.h"
 
 namespace ringtoss {
 
@@ -23,37 +23,25 @@ LinkMotion ComputeLinkMotion(const RobotModel& model, const Eigen::VectorXd& q, 
   if (link < 0 || link >= static_cast<int>(model.links().size())) {
     throw InputError("link index " + std::to_string(link) + " out of range");
   }
-  const std::vector<Eigen::Isometry3d> X_WL = ComputeLinkPoses(model, q, X_WB);  // checks q and X_WB
-  std::vector<LinkMotion> m(model.links().size());
-  m[model.root_link()].X_WL = X_WB;
-  // joints() is in tree order, so a parent's motion is known before its child's.
-  for (const Joint& joint : model.joints()) {
-    const LinkMotion& p = m[joint.parent_link];
-    LinkMotion& c = m[joint.child_link];
-    c.X_WL = X_WL[joint.child_link];
-    const Eigen::Vector3d r = c.X_WL.translation() - X_WL[joint.parent_link].translation();
-    // The child's origin as a point of the parent.
-    c.w_W = p.w_W;
-    c.alpha_W = p.alpha_W;
-    c.v_W = p.v_W + p.w_W.cross(r);
-    c.a_W = p.a_W + p.alpha_W.cross(r) + p.w_W.cross(p.w_W.cross(r));
-    if (joint.type == JointType::kFixed) continue;
-    // The axis in the world: the same in the joint frame and in the child frame.
-    const Eigen::Vector3d axis_W = c.X_WL.linear() * joint.axis_J;
-    // A follower moves at its leader's rate, scaled (as FK poses it).
-    const double rate = JointRate(joint, qd);
-    const double acceleration = JointRate(joint, qdd);
-    if (joint.type == JointType::kPrismatic) {
-      // Sliding along an axis that turns with the parent: Coriolis 2 ω × v_rel.
-      c.v_W += axis_W * rate;
-      c.a_W += axis_W * acceleration + 2.0 * p.w_W.cross(axis_W * rate);
-    } else {
-      // Revolute: the child's origin is on the axis, fixed in the parent.
-      c.w_W += axis_W * rate;
-      c.alpha_W += axis_W * acceleration + p.w_W.cross(axis_W * rate);
-    }
-  }
-  return m[link];
+  LinkMotion m;
+  m.X_WL = ComputeLinkPose(model, q, link, X_WB);  // checks q and X_WB
+  const MultibodyModel& bodies = model.multibody();
+  const BodyIndex b = bodies.body_of_link(LinkIndex(link));
+  if (!b.valid()) return m;  // fixed to the base: at rest
+  // The forward pass of RNEA without gravity (the base at rest), then from the body's spatial
+  // motion to the link origin's classical one: a = R (v̇ + ω × v) at the body's origin.
+  MultibodyData data;
+  UpdatePoses(bodies, q, Followers::kTrackLeader, X_WB, bodies.all_bodies(), data);
+  UpdateMotions(bodies, qd, qdd, Followers::kTrackLeader, Eigen::Vector3d::Zero(), data);
+  const Eigen::Isometry3d& X_WC = data.X_WC[b.value];
+  const Eigen::Matrix3d& R_WC = X_WC.linear();
+  const int i = b.value;
+  m.w_W = R_WC * data.w[i];
+  m.alpha_W = R_WC * data.dw[i];
+  const Eigen::Vector3d r = m.X_WL.translation() - X_WC.translation();  // the link's origin as a point of C
+  m.v_W = R_WC * data.v[i] + m.w_W.cross(r);
+  m.a_W = R_WC * (data.dv[i] + data.w[i].cross(data.v[i])) + m.alpha_W.cross(r) + m.w_W.cross(m.w_W.cross(r));
+  return m;
 }
 
 }  // namespace ringtoss

@@ -453,6 +453,7 @@ class RobotModelBuilder {
     AddSkippedNotes(scan);
     BuildTree(*urdf_model);
     ResolveMimics();
+    model_.multibody_ = MultibodyModel::FromRobot(model_);
     return std::move(model_);
   }
 

@@ -26,6 +26,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/model/multibody_model.h"
+
 namespace ringtoss {
 
 enum class JointType { kFixed, kRevolute, kContinuous, kPrismatic };
@@ -151,6 +153,10 @@ class RobotModel {
   // The same for rates or accelerations (no offset).
   void ApplyMimicToRates(Eigen::VectorXd& qd) const;
 
+  // The moving bodies compiled for the kinematics and dynamics (multibody_model.h), built with
+  // the model.
+  const MultibodyModel& multibody() const { return multibody_; }
+
   // Notes about what the parser skipped (meshes, transmissions, gazebo tags, radius-0 spheres,
   // ...), one per item.
   const std::vector<std::string>& notes() const { return notes_; }
@@ -164,6 +170,7 @@ class RobotModel {
   int root_link_ = -1;
   bool has_mimic_joints_ = false;
   std::vector<std::string> notes_;
+  MultibodyModel multibody_;
 };
 
 }  // namespace ringtoss

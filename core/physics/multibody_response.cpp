@@ -1,7 +1,10 @@
 #include "core/physics/multibody_response.h"
 
-#include <algorithm>
 #include <cmath>
+
+#include "core/dynamics/multibody_dynamics.h"
+#include "core/kinematics/multibody_kinematics.h"
+#include "core/physics/bullet_convert.h"
 
 namespace ringtoss {
 
@@ -16,73 +19,57 @@ bool MultibodyResponse::Supports(const btMultiBody& body) {
   return true;
 }
 
+namespace {
+
+// Bullet's link frame sits at the link's centre of mass; a body frame here sits at the joint's
+// pivot with the link frame's axes, so that the motion is BodyJoint's (X_PJ, then the joint):
+// m_dVector runs from the pivot to the centre (link axes), m_eVector from the parent's centre to
+// the pivot (parent axes), m_zeroRotParentToThis is R_CP at q = 0; the base frame is Bullet's.
+MultibodyModel ModelOf(const btMultiBody& mb) {
+  std::vector<MultibodyBody> bodies(mb.getNumLinks());
+  for (int i = 0; i < mb.getNumLinks(); ++i) {
+    const btMultibodyLink& link = mb.getLink(i);
+    const int parent = mb.getParent(i);
+    Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();
+    X_PJ.linear() = ToEigen(btMatrix3x3(link.m_zeroRotParentToThis)).transpose();
+    X_PJ.translation() = ToEigen(link.m_eVector) + (parent < 0 ? Eigen::Vector3d::Zero() : ToEigen(mb.getLink(parent).m_dVector));
+    const bool prismatic = link.m_jointType == btMultibodyLink::ePrismatic;
+    MultibodyBody& body = bodies[i];
+    body.parent = BodyIndex(parent);
+    body.joint = BodyJoint(prismatic ? BodyJointType::kPrismatic : BodyJointType::kRevolute, X_PJ,
+                           ToEigen(prismatic ? link.getAxisBottom(0) : link.getAxisTop(0)));
+    body.q = QIndex(i);
+    Eigen::Isometry3d X_BCm = Eigen::Isometry3d::Identity();
+    X_BCm.translation() = ToEigen(link.m_dVector);
+    body.inertia.Add(mb.getLinkMass(i), X_BCm, ToEigen(mb.getLinkInertia(i)).asDiagonal());
+  }
+  return MultibodyModel(std::move(bodies));
+}
+
+}  // namespace
+
 bool MultibodyResponse::Update(const btMultiBody& body) {
   const int n = body.getNumLinks();
   if (body_ != &body || dofs_ != n) {
     body_ = &body;
     dofs_ = n;
-    parent_.resize(n);
-    chain_.assign(n, {});
-    for (int i = 0; i < n; ++i) {
-      parent_[i] = body.getParent(i);
-      for (int j = i; j >= 0; j = body.getParent(j)) chain_[i].push_back(j);
-    }
-    w_W_.resize(n);
-    v_W_.resize(n);
-    c_W_.resize(n);
-    v_O_.resize(n);
-    composite_mass_.resize(n);
-    composite_h_.resize(n);
-    composite_J_.resize(n);
+    model_ = ModelOf(body);
+    data_ = MultibodyData(model_);
+    paths_.assign(n, {});
+    for (int i = 0; i < n; ++i) model_.PathTo(BodyIndex(i), paths_[i]);
+    q_.resize(n);
+    M_.resize(n, n);
     L_.resize(n * n);
     inverse_diagonal_.resize(n);
     x_.resize(n);
   }
-  for (int i = 0; i < n; ++i) {
-    const btMultibodyLink& link = body.getLink(i);
-    const btMatrix3x3& R_WL = link.m_cachedWorldTransform.getBasis();
-    c_W_[i] = link.m_cachedWorldTransform.getOrigin();
-    // Bullet's motion subspace, in the link's (centre-of-mass) frame: top = angular velocity,
-    // bottom = the centre's linear velocity, per unit joint rate.
-    w_W_[i] = R_WL * link.getAxisTop(0);
-    v_W_[i] = R_WL * link.getAxisBottom(0);
-  }
-  // M by the composite-rigid-body algorithm, in world axes about a point O at the base: M_ij =
-  // S_i · (I_j^c S_j) for i = j or an ancestor of j, where S_j = (ω_j, v_j − ω_j × (c_j − O)) is
-  // dof j's motion about O and I_j^c the inertia of the subtree at link j, kept as its mass m,
-  // first moment h = Σ m_k (c_k − O) and second moment J = Σ I_k + m_k ((r·r) 1 − r rᵀ), r = c_k − O.
-  const btVector3 O = body.getBasePos();
-  for (int k = 0; k < n; ++k) {
-    const btMatrix3x3& R = body.getLink(k).m_cachedWorldTransform.getBasis();
-    const btScalar m = body.getLinkMass(k);
-    const btVector3 r = c_W_[k] - O;
-    composite_mass_[k] = m;
-    composite_h_[k] = m * r;
-    btMatrix3x3 J = R.scaled(body.getLinkInertia(k)) * R.transpose();
-    const btScalar rr = r.dot(r);
-    for (int a = 0; a < 3; ++a) {
-      for (int b = 0; b < 3; ++b) J[a][b] += m * ((a == b ? rr : 0) - r[a] * r[b]);
-    }
-    composite_J_[k] = J;
-  }
-  for (int k = n - 1; k >= 0; --k) {  // children after parents: accumulate leaves first
-    const int p = parent_[k];
-    if (p < 0) continue;
-    composite_mass_[p] += composite_mass_[k];
-    composite_h_[p] += composite_h_[k];
-    composite_J_[p] += composite_J_[k];
-  }
-  std::fill(L_.begin(), L_.end(), 0.0);
-  for (int j = 0; j < n; ++j) v_O_[j] = v_W_[j] - w_W_[j].cross(c_W_[j] - O);
-  for (int j = 0; j < n; ++j) {
-    // (L, p) = I_j^c S_j: p = m v + ω × h, L = J ω + h × v.
-    const btVector3& w = w_W_[j];
-    const btVector3& v = v_O_[j];
-    const btVector3 p = composite_mass_[j] * v + w.cross(composite_h_[j]);
-    const btVector3 L = composite_J_[j] * w + composite_h_[j].cross(v);
-    for (const int i : chain_[j]) L_[j * n + i] = w_W_[i].dot(L) + v_O_[i].dot(p);
-  }
+  for (int i = 0; i < n; ++i) q_(i) = body.getJointPos(i);
+  UpdatePoses(model_, q_, Followers::kOwnEntry, ToEigen(body.getBaseWorldTransform()), model_.all_bodies(), data_);
+  CompositeRigidBodyMassMatrix(model_, data_, M_);
   // In-place Cholesky of the lower triangle.
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) L_[i * n + j] = M_(i, j);
+  }
   for (int j = 0; j < n; ++j) {
     double d = L_[j * n + j];
     for (int k = 0; k < j; ++k) d -= L_[j * n + k] * L_[j * n + k];
@@ -103,9 +90,10 @@ void MultibodyResponse::Jacobian(int link, const btVector3& p_W, const btVector3
                                  btScalar* jacobian) const {
   for (int i = 0; i < 6 + dofs_; ++i) jacobian[i] = 0;
   if (link < 0) return;  // the fixed base
-  for (const int j : chain_[link]) {
-    const btVector3 v_point = v_W_[j] + w_W_[j].cross(p_W - c_W_[j]);
-    jacobian[6 + j] = linear_W.dot(v_point) + angular_W.dot(w_W_[j]);
+  const Eigen::Vector3d p = ToEigen(p_W), linear = ToEigen(linear_W), angular = ToEigen(angular_W);
+  for (const BodyIndex j : paths_[link]) {
+    const Eigen::Matrix<double, 6, 1> motion = JointMotion_W(model_, data_, j, p);
+    jacobian[6 + j.value] = linear.dot(motion.head<3>()) + angular.dot(motion.tail<3>());
   }
 }
 

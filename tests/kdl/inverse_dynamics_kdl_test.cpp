@@ -41,7 +41,7 @@ constexpr const char* kUrdfPath = RINGTOSS_SOURCE_DIR "/scenes/models/iiwa14_wsg
 constexpr const char* kRoot = "iiwa_link_0";
 constexpr const char* kTip = "wsg_grasp_frame";
 constexpr int kSamples = 1000;
-constexpr double kToleranceNm = 1e-9;
+constexpr double kToleranceNm = 1e-12;  // measured: 6e-14 N·m on torques up to 166 N·m
 constexpr double kGravity = -9.81;
 
 using test::ArmOnlyUrdf;

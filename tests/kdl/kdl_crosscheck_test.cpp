@@ -31,7 +31,7 @@ constexpr const char* kUrdfPath = RINGTOSS_SOURCE_DIR "/scenes/models/iiwa14_wsg
 constexpr const char* kTips[] = {"iiwa_link_7", "iiwa_link_ee", "wsg_grasp_frame", "wsg_finger_left",
                                  "wsg_finger_right"};
 constexpr int kConfigurations = 1000;
-constexpr double kTolerance = 1e-9;
+constexpr double kTolerance = 1e-12;  // measured: below 1e-15 (m, rad, Jacobian entries)
 
 // A KDL chain from the root to one tip, with the index into our q of each of its joints.
 struct TipChain {

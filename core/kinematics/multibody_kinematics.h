@@ -1,0 +1,58 @@
+#pragma once
+// The kinematic walks over a MultibodyModel, writing into a MultibodyData: joint transforms,
+// world poses, Jacobian columns, and the forward pass of velocities and accelerations that RNEA
+// and link motion share. Every one takes the joint transform from BodyJoint::X_PC. No input
+// checks here (the callers' public functions check): sizes must match the model.
+// q, qd, qdd: one entry per q entry of the model. X_WB: the base frame in the world.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <span>
+
+#include "core/model/multibody_data.h"
+#include "core/model/multibody_model.h"
+
+namespace ringtoss {
+
+// Where a follower (<mimic>) takes its position from (see core/model/robot_model.h).
+enum class Followers {
+  kTrackLeader,  // kinematics: multiplier · q(leader) + offset, as RobotModel's JointPosition
+  kOwnEntry,     // dynamics: its own entry of q, as physics moves it
+};
+
+double BodyPosition(const MultibodyBody& body, const Eigen::VectorXd& q, Followers followers);
+// A rate or an acceleration: the offset drops out.
+double BodyRate(const MultibodyBody& body, const Eigen::VectorXd& qd, Followers followers);
+
+// data.X_PC of `bodies`.
+void UpdateJointTransforms(const MultibodyModel& model, const Eigen::VectorXd& q, Followers followers,
+                           std::span<const BodyIndex> bodies, MultibodyData& data);
+// data.X_PC and data.X_WC of `bodies`: parents first, each one's parent among them (or the base):
+// all_bodies() or a path (MultibodyModel::PathTo).
+void UpdatePoses(const MultibodyModel& model, const Eigen::VectorXd& q, Followers followers,
+                 const Eigen::Isometry3d& X_WB, std::span<const BodyIndex> bodies, MultibodyData& data);
+// Body b's world pose after UpdatePoses; X_WB for the base (an invalid b).
+inline const Eigen::Isometry3d& WorldPose(const MultibodyData& data, const Eigen::Isometry3d& X_WB, BodyIndex b) {
+  return b.valid() ? data.X_WC[b.value] : X_WB;
+}
+// Body b's frame in the base frame, composed walking up from b (no scratch).
+Eigen::Isometry3d BodyPoseInBase(const MultibodyModel& model, const Eigen::VectorXd& q, Followers followers,
+                                 BodyIndex b);
+
+// Body b's joint moving at unit rate, seen at the world point p_WF: rows 0..2 the point's velocity,
+// 3..5 the angular velocity, in the world (from data.X_WC).
+Eigen::Matrix<double, 6, 1> JointMotion_W(const MultibodyModel& model, const MultibodyData& data, BodyIndex b,
+                                          const Eigen::Vector3d& p_WF);
+// Adds `path`'s joint motions (JointMotion_W) to J's columns, 6 × num_positions: a follower's to
+// its leader's column, scaled, under kTrackLeader.
+void AddJacobianColumns(const MultibodyModel& model, const MultibodyData& data, std::span<const BodyIndex> path,
+                        const Eigen::Vector3d& p_WF, Followers followers,
+                        Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J);
+
+// The forward pass: data.w, v, dw, dv of every body from data.X_PC (UpdateJointTransforms or
+// UpdatePoses at q first), the base at rest with its frame accelerating at dv_base_B (base
+// frame; RNEA's gravity enters as −g).
+void UpdateMotions(const MultibodyModel& model, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                   Followers followers, const Eigen::Vector3d& dv_base_B, MultibodyData& data);
+
+}  // namespace ringtoss

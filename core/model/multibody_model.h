@@ -1,0 +1,116 @@
+#pragma once
+// A robot's moving bodies compiled once for the algorithms that walk them (FK, Jacobians, link
+// motion, RNEA, CRBA, pose IK, the contact solver's mass matrix): Pinocchio's Model, with
+// MultibodyData (multibody_data.h) as each caller's scratch.
+//
+// One body per movable joint, in topological order (a parent before its children), each with its
+// joint placement (the fixed joints before it folded in), its joint axis, the entry of q it moves
+// and its inertia with every link fixed to it merged in. Body frame C = the joint frame after the
+// motion (URDF's child link frame), so the axis is the same vector in J and in C.
+// BodyJoint::X_PC is the one joint transform every walk uses.
+// Units: m, rad, kg.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "core/model/typed_index.h"
+
+namespace ringtoss {
+
+class RobotModel;
+
+// Mass, first moment h = m·c and rotational inertia about the body frame's origin, in body axes.
+struct BodyInertia {
+  double mass_kg = 0.0;
+  Eigen::Vector3d h_kgm = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d I_Lo_kgm2 = Eigen::Matrix3d::Zero();
+
+  // Adds a rigid part of mass m whose centre-of-mass frame is X_BCm, with inertia I_Cm about its
+  // centre in its own axes.
+  void Add(double mass_kg, const Eigen::Isometry3d& X_BCm, const Eigen::Matrix3d& I_Cm_kgm2);
+};
+
+enum class BodyJointType { kRevolute, kPrismatic };  // a continuous joint is revolute here
+
+class BodyJoint {
+ public:
+  BodyJoint() = default;
+  // X_PJ: the joint frame in the parent body's frame; axis_J: unit, in J.
+  BodyJoint(BodyJointType type, const Eigen::Isometry3d& X_PJ, const Eigen::Vector3d& axis_J);
+
+  BodyJointType type() const { return type_; }
+  const Eigen::Isometry3d& X_PJ() const { return X_PJ_; }
+  const Eigen::Vector3d& axis_J() const { return axis_J_; }
+
+  // The body frame C in its parent P at joint position `position` (rad or m): X_PJ · motion.
+  // An axis of ±z (every iiwa joint) only mixes two columns of R_PJ.
+  Eigen::Isometry3d X_PC(double position) const;
+  // The axis in a frame A, from the body's orientation R_AC there.
+  Eigen::Vector3d AxisIn(const Eigen::Matrix3d& R_AC) const;
+
+ private:
+  BodyJointType type_ = BodyJointType::kRevolute;
+  Eigen::Isometry3d X_PJ_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d axis_J_ = Eigen::Vector3d::UnitZ();
+  int z_sign_ = 1;  // +1 / -1: the axis is ±z; 0: any other
+};
+
+// A follower (URDF <mimic>) as kinematics moves it: multiplier · q(leader) + offset.
+struct BodyFollows {
+  QIndex leader;
+  double multiplier = 1.0;
+  double offset = 0.0;
+};
+
+struct MultibodyBody {
+  BodyIndex parent;  // invalid: it hangs from the fixed base
+  BodyJoint joint;
+  QIndex q;          // its own entry of q (dynamics moves a follower by it, as physics does)
+  std::optional<BodyFollows> follows;
+  BodyInertia inertia;
+};
+
+class MultibodyModel {
+ public:
+  MultibodyModel() = default;
+  // Any tree of one-dof bodies (the contact solver builds Bullet's). Throws InputError when a
+  // parent does not come before its body, the q entries are not 0 .. n−1 each once, or a leader
+  // is out of range or a follower itself.
+  explicit MultibodyModel(std::vector<MultibodyBody> bodies);
+  // A RobotModel's: body k moves q entry k (RobotModel's tree order); links attached by fixed
+  // joints merge into the body they hang from, or into the base.
+  static MultibodyModel FromRobot(const RobotModel& robot);
+
+  int num_bodies() const { return static_cast<int>(bodies_.size()); }
+  int num_positions() const { return num_bodies(); }
+  const std::vector<MultibodyBody>& bodies() const { return bodies_; }
+  const MultibodyBody& body(BodyIndex b) const { return bodies_[b.value]; }
+  // Every body, parents first: the range the whole-tree walks take.
+  std::span<const BodyIndex> all_bodies() const { return all_bodies_; }
+  BodyIndex body_of_q(QIndex q) const { return body_of_q_[q.value]; }
+  bool has_followers() const { return has_followers_; }
+  // The bodies from the base to b, b last (empty for an invalid b): a path for the walks.
+  void PathTo(BodyIndex b, std::vector<BodyIndex>& path) const;
+
+  // From a RobotModel (none otherwise): the body each link rides on (invalid: the base) and the
+  // link's frame in that body's frame (in the root link's for the base).
+  int num_links() const { return static_cast<int>(body_of_link_.size()); }
+  BodyIndex body_of_link(LinkIndex l) const { return body_of_link_[l.value]; }
+  const Eigen::Isometry3d& X_BL(LinkIndex l) const { return X_BL_[l.value]; }
+  // What the base carries (the links no joint moves), in the root link's frame.
+  const BodyInertia& base_inertia() const { return base_inertia_; }
+
+ private:
+  std::vector<MultibodyBody> bodies_;
+  std::vector<BodyIndex> all_bodies_;
+  std::vector<BodyIndex> body_of_q_;
+  bool has_followers_ = false;
+  std::vector<BodyIndex> body_of_link_;
+  std::vector<Eigen::Isometry3d> X_BL_;
+  BodyInertia base_inertia_;
+};
+
+}  // namespace ringtoss
