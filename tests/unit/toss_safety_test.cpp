@@ -103,9 +103,13 @@ TEST_F(TossSafetyTest, TheWatchSeesTheArmPressedIntoThePlatform) {
   b.q(robot.joints()[robot.GetJointIndex("iiwa_joint_4")].q_index) = 0.0;
   world->FollowTrajectory(JointTrajectory(robot, names, {a, b}));
   RobotContactWatch watch(loaded_->scene, robot);
+  // Until 0.1 s after the first touch: then the arm, driven on into the platform, flails (measured
+  // up to 45 rad/s; from 1.4 s on, about a third of the runs started within 1e-11 rad of Q0 exceed
+  // the 50 rad/s blow-up check, before and after the multibody model's change of roundoff).
   for (int i = 0; i < 2500; ++i) {
     world->Step();
     watch.Observe(*world);
+    if (watch.summary().scene_contact && world->time_s() > watch.summary().first_scene_time_s + 0.1) break;
   }
   const RobotContactSummary& c = watch.summary();
   ASSERT_TRUE(c.scene_contact);
