@@ -203,7 +203,7 @@ struct PoseIkSolver::Impl {
     if (J != nullptr) {
       J->resize(6, static_cast<Eigen::Index>(path.size()));
       for (std::size_t k = 0; k < path.size(); ++k) {
-        J->col(static_cast<Eigen::Index>(k)) = JointMotion_W(bodies, data, path[k], X_WF.translation());
+        JointMotion_W(bodies, data, path[k], X_WF.translation(), J->col(static_cast<Eigen::Index>(k)));
       }
     }
     return X_WF;

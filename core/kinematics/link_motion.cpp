@@ -31,6 +31,7 @@ LinkMotion ComputeLinkMotion(const RobotModel& model, const Eigen::VectorXd& q, 
   // The forward pass of RNEA without gravity (the base at rest), then from the body's spatial
   // motion to the link origin's classical one: a = R (v̇ + ω × v) at the body's origin.
   MultibodyData data;
+  UpdateJointTransforms(bodies, q, Followers::kTrackLeader, bodies.all_bodies(), data);
   UpdatePoses(bodies, q, Followers::kTrackLeader, X_WB, bodies.all_bodies(), data);
   UpdateMotions(bodies, qd, qdd, Followers::kTrackLeader, Eigen::Vector3d::Zero(), data);
   const Eigen::Isometry3d& X_WC = data.X_WC[b.value];

@@ -10,18 +10,6 @@ using Eigen::Isometry3d;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-double BodyPosition(const MultibodyBody& body, const Eigen::VectorXd& q, Followers followers) {
-  if (followers == Followers::kTrackLeader && body.follows) {
-    return body.follows->multiplier * q(body.follows->leader.value) + body.follows->offset;
-  }
-  return q(body.q.value);
-}
-
-double BodyRate(const MultibodyBody& body, const Eigen::VectorXd& qd, Followers followers) {
-  if (followers == Followers::kTrackLeader && body.follows) return body.follows->multiplier * qd(body.follows->leader.value);
-  return qd(body.q.value);
-}
-
 void UpdateJointTransforms(const MultibodyModel& model, const Eigen::VectorXd& q, Followers followers,
                            std::span<const BodyIndex> bodies, MultibodyData& data) {
   data.FitPoses(model);
@@ -33,10 +21,11 @@ void UpdateJointTransforms(const MultibodyModel& model, const Eigen::VectorXd& q
 
 void UpdatePoses(const MultibodyModel& model, const Eigen::VectorXd& q, Followers followers, const Isometry3d& X_WB,
                  std::span<const BodyIndex> bodies, MultibodyData& data) {
-  UpdateJointTransforms(model, q, followers, bodies, data);
+  data.FitPoses(model);
   for (const BodyIndex b : bodies) {
-    const BodyIndex parent = model.body(b).parent;
-    data.X_WC[b.value] = (parent.valid() ? data.X_WC[parent.value] : X_WB) * data.X_PC[b.value];
+    const MultibodyBody& body = model.body(b);
+    const Isometry3d& X_WP = body.parent.valid() ? data.X_WC[body.parent.value] : X_WB;
+    body.joint.X_AC(X_WP, BodyPosition(body, q, followers), data.X_WC[b.value]);
   }
 }
 
@@ -49,31 +38,18 @@ Isometry3d BodyPoseInBase(const MultibodyModel& model, const Eigen::VectorXd& q,
   return X_AB;
 }
 
-Eigen::Matrix<double, 6, 1> JointMotion_W(const MultibodyModel& model, const MultibodyData& data, BodyIndex b,
-                                          const Vector3d& p_WF) {
-  const BodyJoint& joint = model.body(b).joint;
-  const Isometry3d& X_WC = data.X_WC[b.value];
-  const Vector3d a_W = joint.AxisIn(X_WC.linear());
-  Eigen::Matrix<double, 6, 1> motion;
-  if (joint.type() == BodyJointType::kPrismatic) {
-    motion << a_W, Vector3d::Zero();
-  } else {
-    // The body's origin lies on the axis.
-    motion << a_W.cross(p_WF - X_WC.translation()), a_W;
-  }
-  return motion;
-}
-
 void AddJacobianColumns(const MultibodyModel& model, const MultibodyData& data, std::span<const BodyIndex> path,
                         const Vector3d& p_WF, Followers followers,
                         Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J) {
+  Eigen::Matrix<double, 6, 1> motion;
   for (const BodyIndex b : path) {
     const MultibodyBody& body = model.body(b);
+    JointMotion_W(model, data, b, p_WF, motion);
     // A follower's motion is its leader's, scaled (a leader may also move the point itself).
     if (followers == Followers::kTrackLeader && body.follows) {
-      J.col(body.follows->leader.value) += body.follows->multiplier * JointMotion_W(model, data, b, p_WF);
+      J.col(body.follows->leader.value) += body.follows->multiplier * motion;
     } else {
-      J.col(body.q.value) += JointMotion_W(model, data, b, p_WF);
+      J.col(body.q.value) += motion;
     }
   }
 }

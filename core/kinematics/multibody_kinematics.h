@@ -1,7 +1,7 @@
 #pragma once
 // The kinematic walks over a MultibodyModel, writing into a MultibodyData: joint transforms,
 // world poses, Jacobian columns, and the forward pass of velocities and accelerations that RNEA
-// and link motion share. Every one takes the joint transform from BodyJoint::X_PC. No input
+// and link motion share. Every one takes the joint transform from BodyJoint (X_PC, X_AC). No input
 // checks here (the callers' public functions check): sizes must match the model.
 // q, qd, qdd: one entry per q entry of the model. X_WB: the base frame in the world.
 
@@ -20,15 +20,23 @@ enum class Followers {
   kOwnEntry,     // dynamics: its own entry of q, as physics moves it
 };
 
-double BodyPosition(const MultibodyBody& body, const Eigen::VectorXd& q, Followers followers);
+inline double BodyPosition(const MultibodyBody& body, const Eigen::VectorXd& q, Followers followers) {
+  if (followers == Followers::kTrackLeader && body.follows) {
+    return body.follows->multiplier * q(body.follows->leader.value) + body.follows->offset;
+  }
+  return q(body.q.value);
+}
 // A rate or an acceleration: the offset drops out.
-double BodyRate(const MultibodyBody& body, const Eigen::VectorXd& qd, Followers followers);
+inline double BodyRate(const MultibodyBody& body, const Eigen::VectorXd& qd, Followers followers) {
+  if (followers == Followers::kTrackLeader && body.follows) return body.follows->multiplier * qd(body.follows->leader.value);
+  return qd(body.q.value);
+}
 
 // data.X_PC of `bodies`.
 void UpdateJointTransforms(const MultibodyModel& model, const Eigen::VectorXd& q, Followers followers,
                            std::span<const BodyIndex> bodies, MultibodyData& data);
-// data.X_PC and data.X_WC of `bodies`: parents first, each one's parent among them (or the base):
-// all_bodies() or a path (MultibodyModel::PathTo).
+// data.X_WC of `bodies`: parents first, each one's parent among them (or the base): all_bodies()
+// or a path (MultibodyModel::PathTo).
 void UpdatePoses(const MultibodyModel& model, const Eigen::VectorXd& q, Followers followers,
                  const Eigen::Isometry3d& X_WB, std::span<const BodyIndex> bodies, MultibodyData& data);
 // Body b's world pose after UpdatePoses; X_WB for the base (an invalid b).
@@ -39,18 +47,29 @@ inline const Eigen::Isometry3d& WorldPose(const MultibodyData& data, const Eigen
 Eigen::Isometry3d BodyPoseInBase(const MultibodyModel& model, const Eigen::VectorXd& q, Followers followers,
                                  BodyIndex b);
 
-// Body b's joint moving at unit rate, seen at the world point p_WF: rows 0..2 the point's velocity,
-// 3..5 the angular velocity, in the world (from data.X_WC).
-Eigen::Matrix<double, 6, 1> JointMotion_W(const MultibodyModel& model, const MultibodyData& data, BodyIndex b,
-                                          const Eigen::Vector3d& p_WF);
+// Body b's joint moving at unit rate, seen at the world point p_WF, into `motion`: rows 0..2 the
+// point's velocity, 3..5 the angular velocity, in the world (from data.X_WC).
+inline void JointMotion_W(const MultibodyModel& model, const MultibodyData& data, BodyIndex b,
+                          const Eigen::Vector3d& p_WF, Eigen::Ref<Eigen::Matrix<double, 6, 1>> motion) {
+  const BodyJoint& joint = model.body(b).joint;
+  const Eigen::Isometry3d& X_WC = data.X_WC[b.value];
+  const Eigen::Vector3d a_W = joint.AxisIn(X_WC.linear());
+  if (joint.type() == BodyJointType::kPrismatic) {
+    motion.head<3>() = a_W;
+    motion.tail<3>().setZero();
+  } else {
+    motion.head<3>() = a_W.cross(p_WF - X_WC.translation());  // the body's origin lies on the axis
+    motion.tail<3>() = a_W;
+  }
+}
 // Adds `path`'s joint motions (JointMotion_W) to J's columns, 6 × num_positions: a follower's to
 // its leader's column, scaled, under kTrackLeader.
 void AddJacobianColumns(const MultibodyModel& model, const MultibodyData& data, std::span<const BodyIndex> path,
                         const Eigen::Vector3d& p_WF, Followers followers,
                         Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J);
 
-// The forward pass: data.w, v, dw, dv of every body from data.X_PC (UpdateJointTransforms or
-// UpdatePoses at q first), the base at rest with its frame accelerating at dv_base_B (base
+// The forward pass: data.w, v, dw, dv of every body from data.X_PC (UpdateJointTransforms at q
+// first), the base at rest with its frame accelerating at dv_base_B (base
 // frame; RNEA's gravity enters as −g).
 void UpdateMotions(const MultibodyModel& model, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                    Followers followers, const Eigen::Vector3d& dv_base_B, MultibodyData& data);

@@ -1,7 +1,6 @@
 #include "core/model/multibody_model.h"
 
 #include <algorithm>
-#include <cmath>
 #include <string>
 
 #include "core/errors.h"
@@ -25,42 +24,6 @@ void BodyInertia::Add(double mass, const Isometry3d& X_BCm, const Matrix3d& I_Cm
 BodyJoint::BodyJoint(BodyJointType type, const Isometry3d& X_PJ, const Vector3d& axis_J)
     : type_(type), X_PJ_(X_PJ), axis_J_(axis_J) {
   z_sign_ = axis_J.x() == 0.0 && axis_J.y() == 0.0 ? (axis_J.z() > 0.0 ? 1 : -1) : 0;
-}
-
-Isometry3d BodyJoint::X_PC(double position) const {
-  const Matrix3d& R_PJ = X_PJ_.linear();
-  Isometry3d X_PC;
-  X_PC.translation() = X_PJ_.translation();
-  if (type_ == BodyJointType::kPrismatic) {
-    X_PC.linear() = R_PJ;
-    X_PC.translation().noalias() += R_PJ * (position * axis_J_);
-  } else {
-    const double s = std::sin(position);
-    const double c = std::cos(position);
-    if (z_sign_ != 0) {
-      const double sz = z_sign_ > 0 ? s : -s;
-      X_PC.linear().col(0) = c * R_PJ.col(0) + sz * R_PJ.col(1);
-      X_PC.linear().col(1) = c * R_PJ.col(1) - sz * R_PJ.col(0);
-      X_PC.linear().col(2) = R_PJ.col(2);
-    } else {
-      // Rodrigues: R_JC = c 1 + s [a]× + (1 − c) a aᵀ.
-      const Vector3d& a = axis_J_;
-      const double v = 1.0 - c;
-      Matrix3d R_JC;
-      R_JC << c + a.x() * a.x() * v, a.x() * a.y() * v - a.z() * s, a.x() * a.z() * v + a.y() * s,  //
-          a.y() * a.x() * v + a.z() * s, c + a.y() * a.y() * v, a.y() * a.z() * v - a.x() * s,      //
-          a.z() * a.x() * v - a.y() * s, a.z() * a.y() * v + a.x() * s, c + a.z() * a.z() * v;
-      X_PC.linear().noalias() = R_PJ * R_JC;
-    }
-  }
-  X_PC.makeAffine();
-  return X_PC;
-}
-
-Vector3d BodyJoint::AxisIn(const Matrix3d& R_AC) const {
-  if (z_sign_ > 0) return R_AC.col(2);
-  if (z_sign_ < 0) return -R_AC.col(2);
-  return R_AC * axis_J_;
 }
 
 MultibodyModel::MultibodyModel(std::vector<MultibodyBody> bodies) : bodies_(std::move(bodies)) {

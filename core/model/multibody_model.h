@@ -7,11 +7,12 @@
 // joint placement (the fixed joints before it folded in), its joint axis, the entry of q it moves
 // and its inertia with every link fixed to it merged in. Body frame C = the joint frame after the
 // motion (URDF's child link frame), so the axis is the same vector in J and in C.
-// BodyJoint::X_PC is the one joint transform every walk uses.
+// BodyJoint::Move, through X_PC and X_AC, is the one joint transform every walk uses.
 // Units: m, rad, kg.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 #include <optional>
 #include <span>
 #include <vector>
@@ -46,17 +47,62 @@ class BodyJoint {
   const Eigen::Vector3d& axis_J() const { return axis_J_; }
 
   // The body frame C in its parent P at joint position `position` (rad or m): X_PJ · motion.
-  // An axis of ±z (every iiwa joint) only mixes two columns of R_PJ.
-  Eigen::Isometry3d X_PC(double position) const;
+  Eigen::Isometry3d X_PC(double position) const {
+    Eigen::Isometry3d X_PC;
+    Move(X_PJ_.linear(), X_PJ_.translation(), position, X_PC);
+    return X_PC;
+  }
+  // C in any frame A, from P's pose X_AP there, into X_AC: X_AP · X_PJ · motion, the motion
+  // applied to A's copy of J, so that a walk down the tree composes one product per body.
+  void X_AC(const Eigen::Isometry3d& X_AP, double position, Eigen::Isometry3d& X_AC) const {
+    Move(X_AP.linear() * X_PJ_.linear(), X_AP * X_PJ_.translation(), position, X_AC);
+  }
   // The axis in a frame A, from the body's orientation R_AC there.
-  Eigen::Vector3d AxisIn(const Eigen::Matrix3d& R_AC) const;
+  Eigen::Vector3d AxisIn(const Eigen::Matrix3d& R_AC) const {
+    if (z_sign_ > 0) return R_AC.col(2);
+    if (z_sign_ < 0) return -R_AC.col(2);
+    return R_AC * axis_J_;
+  }
 
  private:
   BodyJointType type_ = BodyJointType::kRevolute;
   Eigen::Isometry3d X_PJ_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d axis_J_ = Eigen::Vector3d::UnitZ();
   int z_sign_ = 1;  // +1 / -1: the axis is ±z; 0: any other
+
+  // The joint transform itself: the joint frame J, given in some frame A (R_AJ, p_AJ), after the
+  // motion, into X (not R_AJ's storage). An axis of ±z (every iiwa joint) only mixes two columns.
+  // Inline: the walks' hot loop.
+  void Move(const Eigen::Matrix3d& R_AJ, const Eigen::Vector3d& p_AJ, double position, Eigen::Isometry3d& X) const;
 };
+
+inline void BodyJoint::Move(const Eigen::Matrix3d& R_AJ, const Eigen::Vector3d& p_AJ, double position,
+                            Eigen::Isometry3d& X) const {
+  X.translation() = p_AJ;
+  if (type_ == BodyJointType::kPrismatic) {
+    X.linear() = R_AJ;
+    X.translation().noalias() += R_AJ * (position * axis_J_);
+  } else {
+    const double s = std::sin(position);
+    const double c = std::cos(position);
+    if (z_sign_ != 0) {
+      const double sz = z_sign_ > 0 ? s : -s;
+      X.linear().col(0) = c * R_AJ.col(0) + sz * R_AJ.col(1);
+      X.linear().col(1) = c * R_AJ.col(1) - sz * R_AJ.col(0);
+      X.linear().col(2) = R_AJ.col(2);
+    } else {
+      // Rodrigues: R_JC = c 1 + s [a]× + (1 − c) a aᵀ.
+      const Eigen::Vector3d& a = axis_J_;
+      const double v = 1.0 - c;
+      Eigen::Matrix3d R_JC;
+      R_JC << c + a.x() * a.x() * v, a.x() * a.y() * v - a.z() * s, a.x() * a.z() * v + a.y() * s,  //
+          a.y() * a.x() * v + a.z() * s, c + a.y() * a.y() * v, a.y() * a.z() * v - a.x() * s,      //
+          a.z() * a.x() * v - a.y() * s, a.z() * a.y() * v + a.x() * s, c + a.z() * a.z() * v;
+      X.linear().noalias() = R_AJ * R_JC;
+    }
+  }
+  X.makeAffine();
+}
 
 // A follower (URDF <mimic>) as kinematics moves it: multiplier · q(leader) + offset.
 struct BodyFollows {

@@ -65,6 +65,7 @@ bool MultibodyResponse::Update(const btMultiBody& body) {
   }
   for (int i = 0; i < n; ++i) q_(i) = body.getJointPos(i);
   UpdatePoses(model_, q_, Followers::kOwnEntry, ToEigen(body.getBaseWorldTransform()), model_.all_bodies(), data_);
+  UpdateJointTransforms(model_, q_, Followers::kOwnEntry, model_.all_bodies(), data_);
   CompositeRigidBodyMassMatrix(model_, data_, M_);
   // In-place Cholesky of the lower triangle.
   for (int j = 0; j < n; ++j) {
@@ -91,8 +92,9 @@ void MultibodyResponse::Jacobian(int link, const btVector3& p_W, const btVector3
   for (int i = 0; i < 6 + dofs_; ++i) jacobian[i] = 0;
   if (link < 0) return;  // the fixed base
   const Eigen::Vector3d p = ToEigen(p_W), linear = ToEigen(linear_W), angular = ToEigen(angular_W);
+  Eigen::Matrix<double, 6, 1> motion;
   for (const BodyIndex j : paths_[link]) {
-    const Eigen::Matrix<double, 6, 1> motion = JointMotion_W(model_, data_, j, p);
+    JointMotion_W(model_, data_, j, p, motion);
     jacobian[6 + j.value] = linear.dot(motion.head<3>()) + angular.dot(motion.tail<3>());
   }
 }
