@@ -40,22 +40,21 @@ void RecursiveNewtonEuler(const MultibodyModel& model, const Eigen::VectorXd& q,
   // Each body's net force: the rate of its momentum.
   for (int b = 0; b < model.num_bodies(); ++b) {
     const BodyInertia& in = model.bodies()[b].inertia;
-    const Vector3d& w = data.w[b];
-    const Vector3d& v = data.v[b];
-    const Vector3d n_L = in.I_Lo_kgm2 * w + in.h_kgm.cross(v);  // momentum
-    const Vector3d f_L = in.mass_kg * v - in.h_kgm.cross(w);
-    data.n[b].noalias() = in.I_Lo_kgm2 * data.dw[b] + in.h_kgm.cross(data.dv[b]) + w.cross(n_L) + v.cross(f_L);
-    data.f[b].noalias() = in.mass_kg * data.dv[b] - in.h_kgm.cross(data.dw[b]) + w.cross(f_L);
+    const BodyMotion& m = data.motion[b];
+    const Vector3d n_L = in.I_Lo_kgm2 * m.w + in.h_kgm.cross(m.v);  // momentum
+    const Vector3d f_L = in.mass_kg * m.v - in.h_kgm.cross(m.w);
+    data.force[b].n.noalias() = in.I_Lo_kgm2 * m.dw + in.h_kgm.cross(m.dv) + m.w.cross(n_L) + m.v.cross(f_L);
+    data.force[b].f.noalias() = in.mass_kg * m.dv - in.h_kgm.cross(m.dw) + m.w.cross(f_L);
   }
   // Backward pass: project onto the joint axis, then hand the joint force to the parent.
   for (int b = model.num_bodies(); b-- > 0;) {
     const MultibodyBody& body = model.bodies()[b];
-    tau(body.q.value) = ProjectOnJoint(body.joint, data.n[b], data.f[b]);
+    tau(body.q.value) = ProjectOnJoint(body.joint, data.force[b].n, data.force[b].f);
     if (!body.parent.valid()) continue;
-    Vector3d n = data.n[b], f = data.f[b];
+    Vector3d n = data.force[b].n, f = data.force[b].f;
     ForceToParent(data.X_PC[b], n, f);
-    data.n[body.parent.value] += n;
-    data.f[body.parent.value] += f;
+    data.force[body.parent.value].n += n;
+    data.force[body.parent.value].f += f;
   }
 }
 

@@ -41,13 +41,17 @@ std::vector<Isometry3d> ComputeLinkPoses(const RobotModel& model, const Eigen::V
   CheckPositions(model, q);
   CheckBasePose(X_WB);
   const MultibodyModel& bodies = model.multibody();
-  MultibodyData data;
-  UpdatePoses(bodies, q, Followers::kTrackLeader, X_WB, bodies.all_bodies(), data);
-  std::vector<Isometry3d> X_WL(model.links().size());
-  for (int l = 0; l < bodies.num_links(); ++l) {
+  const int num_links = bodies.num_links();
+  // One allocation: the bodies' poses go after the links' and are cut off at the end.
+  std::vector<Isometry3d> X_WL(num_links + bodies.num_bodies());
+  const std::span<Isometry3d> X_WC(X_WL.data() + num_links, bodies.num_bodies());
+  UpdatePoses(bodies, q, Followers::kTrackLeader, X_WB, bodies.all_bodies(), X_WC);
+  for (int l = 0; l < num_links; ++l) {
     const LinkIndex link(l);
-    X_WL[l] = WorldPose(data, X_WB, bodies.body_of_link(link)) * bodies.X_BL(link);
+    const Isometry3d& X_WBody = WorldPose(X_WC, X_WB, bodies.body_of_link(link));
+    X_WL[l] = bodies.is_body_frame(link) ? X_WBody : X_WBody * bodies.X_BL(link);
   }
+  X_WL.resize(num_links);
   return X_WL;
 }
 
@@ -73,7 +77,7 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> ComputeGeometricJacobian(const RobotMod
   MultibodyData data;
   bodies.PathTo(bodies.body_of_link(l), data.path);
   UpdatePoses(bodies, q, Followers::kTrackLeader, X_WB, data.path, data);
-  const Vector3d p_WF = WorldPose(data, X_WB, bodies.body_of_link(l)) * (bodies.X_BL(l) * p_LF);
+  const Vector3d p_WF = WorldPose(data.X_WC, X_WB, bodies.body_of_link(l)) * (bodies.X_BL(l) * p_LF);
   Eigen::Matrix<double, 6, Eigen::Dynamic> J = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, model.num_positions());
   AddJacobianColumns(bodies, data, data.path, p_WF, Followers::kTrackLeader, J);
   return J;

@@ -26,22 +26,21 @@ LinkMotion ComputeLinkMotion(const RobotModel& model, const Eigen::VectorXd& q, 
   LinkMotion m;
   m.X_WL = ComputeLinkPose(model, q, link, X_WB);  // checks q and X_WB
   const MultibodyModel& bodies = model.multibody();
-  const BodyIndex b = bodies.body_of_link(LinkIndex(link));
+  const LinkIndex l(link);
+  const BodyIndex b = bodies.body_of_link(l);
   if (!b.valid()) return m;  // fixed to the base: at rest
   // The forward pass of RNEA without gravity (the base at rest), then from the body's spatial
   // motion to the link origin's classical one: a = R (v̇ + ω × v) at the body's origin.
   MultibodyData data;
   UpdateJointTransforms(bodies, q, Followers::kTrackLeader, bodies.all_bodies(), data);
-  UpdatePoses(bodies, q, Followers::kTrackLeader, X_WB, bodies.all_bodies(), data);
   UpdateMotions(bodies, qd, qdd, Followers::kTrackLeader, Eigen::Vector3d::Zero(), data);
-  const Eigen::Isometry3d& X_WC = data.X_WC[b.value];
-  const Eigen::Matrix3d& R_WC = X_WC.linear();
-  const int i = b.value;
-  m.w_W = R_WC * data.w[i];
-  m.alpha_W = R_WC * data.dw[i];
-  const Eigen::Vector3d r = m.X_WL.translation() - X_WC.translation();  // the link's origin as a point of C
-  m.v_W = R_WC * data.v[i] + m.w_W.cross(r);
-  m.a_W = R_WC * (data.dv[i] + data.w[i].cross(data.v[i])) + m.alpha_W.cross(r) + m.w_W.cross(m.w_W.cross(r));
+  const BodyMotion& c = data.motion[b.value];
+  const Eigen::Matrix3d R_WC = m.X_WL.linear() * bodies.X_BL(l).linear().transpose();
+  const Eigen::Vector3d r = R_WC * bodies.X_BL(l).translation();  // the link's origin as a point of C
+  m.w_W = R_WC * c.w;
+  m.alpha_W = R_WC * c.dw;
+  m.v_W = R_WC * c.v + m.w_W.cross(r);
+  m.a_W = R_WC * (c.dv + c.w.cross(c.v)) + m.alpha_W.cross(r) + m.w_W.cross(m.w_W.cross(r));
   return m;
 }
 

@@ -12,7 +12,7 @@ using Eigen::Vector3d;
 
 void UpdateJointTransforms(const MultibodyModel& model, const Eigen::VectorXd& q, Followers followers,
                            std::span<const BodyIndex> bodies, MultibodyData& data) {
-  data.FitPoses(model);
+  data.FitJointTransforms(model);
   for (const BodyIndex b : bodies) {
     const MultibodyBody& body = model.body(b);
     data.X_PC[b.value] = body.joint.X_PC(BodyPosition(body, q, followers));
@@ -20,12 +20,11 @@ void UpdateJointTransforms(const MultibodyModel& model, const Eigen::VectorXd& q
 }
 
 void UpdatePoses(const MultibodyModel& model, const Eigen::VectorXd& q, Followers followers, const Isometry3d& X_WB,
-                 std::span<const BodyIndex> bodies, MultibodyData& data) {
-  data.FitPoses(model);
+                 std::span<const BodyIndex> bodies, std::span<Isometry3d> X_WC) {
   for (const BodyIndex b : bodies) {
     const MultibodyBody& body = model.body(b);
-    const Isometry3d& X_WP = body.parent.valid() ? data.X_WC[body.parent.value] : X_WB;
-    body.joint.X_AC(X_WP, BodyPosition(body, q, followers), data.X_WC[b.value]);
+    const Isometry3d& X_WP = body.parent.valid() ? X_WC[body.parent.value] : X_WB;
+    body.joint.X_AC(X_WP, BodyPosition(body, q, followers), X_WC[b.value]);
   }
 }
 
@@ -62,21 +61,22 @@ void UpdateMotions(const MultibodyModel& model, const Eigen::VectorXd& qd, const
     const int i = b.value;
     const Matrix3d& R_PC = data.X_PC[i].linear();
     const Vector3d& p_PC = data.X_PC[i].translation();
-    Vector3d& w = data.w[i];
-    Vector3d& v = data.v[i];
-    Vector3d& dw = data.dw[i];
-    Vector3d& dv = data.dv[i];
+    BodyMotion& m = data.motion[i];
+    Vector3d& w = m.w;
+    Vector3d& v = m.v;
+    Vector3d& dw = m.dw;
+    Vector3d& dv = m.dv;
     if (!body.parent.valid()) {
       w.setZero();
       v.setZero();
       dw.setZero();
       dv.noalias() = R_PC.transpose() * dv_base_B;
     } else {
-      const int p = body.parent.value;
-      w.noalias() = R_PC.transpose() * data.w[p];
-      v.noalias() = R_PC.transpose() * (data.v[p] + data.w[p].cross(p_PC));
-      dw.noalias() = R_PC.transpose() * data.dw[p];
-      dv.noalias() = R_PC.transpose() * (data.dv[p] + data.dw[p].cross(p_PC));
+      const BodyMotion& p = data.motion[body.parent.value];
+      w.noalias() = R_PC.transpose() * p.w;
+      v.noalias() = R_PC.transpose() * (p.v + p.w.cross(p_PC));
+      dw.noalias() = R_PC.transpose() * p.dw;
+      dv.noalias() = R_PC.transpose() * (p.dv + p.dw.cross(p_PC));
     }
     const Vector3d& axis = body.joint.axis_J();
     const Vector3d s_qd = axis * BodyRate(body, qd, followers);

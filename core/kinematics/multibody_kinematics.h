@@ -35,13 +35,20 @@ inline double BodyRate(const MultibodyBody& body, const Eigen::VectorXd& qd, Fol
 // data.X_PC of `bodies`.
 void UpdateJointTransforms(const MultibodyModel& model, const Eigen::VectorXd& q, Followers followers,
                            std::span<const BodyIndex> bodies, MultibodyData& data);
-// data.X_WC of `bodies`: parents first, each one's parent among them (or the base): all_bodies()
-// or a path (MultibodyModel::PathTo).
+// The world poses X_WC (one per body of the model) of `bodies`: parents first, each one's parent
+// among them (or the base): all_bodies() or a path (MultibodyModel::PathTo).
 void UpdatePoses(const MultibodyModel& model, const Eigen::VectorXd& q, Followers followers,
-                 const Eigen::Isometry3d& X_WB, std::span<const BodyIndex> bodies, MultibodyData& data);
+                 const Eigen::Isometry3d& X_WB, std::span<const BodyIndex> bodies, std::span<Eigen::Isometry3d> X_WC);
+// The same into data.X_WC.
+inline void UpdatePoses(const MultibodyModel& model, const Eigen::VectorXd& q, Followers followers,
+                        const Eigen::Isometry3d& X_WB, std::span<const BodyIndex> bodies, MultibodyData& data) {
+  data.FitPoses(model);
+  UpdatePoses(model, q, followers, X_WB, bodies, data.X_WC);
+}
 // Body b's world pose after UpdatePoses; X_WB for the base (an invalid b).
-inline const Eigen::Isometry3d& WorldPose(const MultibodyData& data, const Eigen::Isometry3d& X_WB, BodyIndex b) {
-  return b.valid() ? data.X_WC[b.value] : X_WB;
+inline const Eigen::Isometry3d& WorldPose(std::span<const Eigen::Isometry3d> X_WC, const Eigen::Isometry3d& X_WB,
+                                          BodyIndex b) {
+  return b.valid() ? X_WC[b.value] : X_WB;
 }
 // Body b's frame in the base frame, composed walking up from b (no scratch).
 Eigen::Isometry3d BodyPoseInBase(const MultibodyModel& model, const Eigen::VectorXd& q, Followers followers,
@@ -68,7 +75,7 @@ void AddJacobianColumns(const MultibodyModel& model, const MultibodyData& data, 
                         const Eigen::Vector3d& p_WF, Followers followers,
                         Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J);
 
-// The forward pass: data.w, v, dw, dv of every body from data.X_PC (UpdateJointTransforms at q
+// The forward pass: data.motion of every body from data.X_PC (UpdateJointTransforms at q
 // first), the base at rest with its frame accelerating at dv_base_B (base
 // frame; RNEA's gravity enters as −g).
 void UpdateMotions(const MultibodyModel& model, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,

@@ -6,16 +6,28 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <type_traits>
 #include <vector>
 
 #include "core/model/multibody_model.h"
 
 namespace ringtoss {
 
+// A body's spatial velocity and acceleration in its own frame: ω and the origin's velocity v; ω̇
+// and v̇ (the spatial acceleration: the origin's classical one is v̇ + ω × v).
+struct BodyMotion {
+  Eigen::Vector3d w = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero();
+  Eigen::Vector3d dw = Eigen::Vector3d::Zero(), dv = Eigen::Vector3d::Zero();
+};
+
+// A spatial force in a body's frame: moment n about the origin, force f.
+struct BodyForce {
+  Eigen::Vector3d n = Eigen::Vector3d::Zero(), f = Eigen::Vector3d::Zero();
+};
+
 struct MultibodyData {
   MultibodyData() = default;
   explicit MultibodyData(const MultibodyModel& model) {
+    FitJointTransforms(model);
     FitPoses(model);
     FitMotions(model);
     FitForces(model);
@@ -25,30 +37,21 @@ struct MultibodyData {
 
   std::vector<Eigen::Isometry3d> X_PC;  // its frame in its parent's: the joint transform at q
   std::vector<Eigen::Isometry3d> X_WC;  // its frame in the world
-  // Spatial velocity and acceleration in the body's own frame: ω and the origin's velocity v;
-  // ω̇ and v̇ (the spatial acceleration: the origin's classical one is v̇ + ω × v).
-  std::vector<Eigen::Vector3d> w, v, dw, dv;
-  std::vector<Eigen::Vector3d> n, f;    // RNEA: force through the joint (moment about the origin, force)
+  std::vector<BodyMotion> motion;
+  std::vector<BodyForce> force;         // RNEA: the force its joint transmits
   std::vector<BodyInertia> composite;   // CRBA: the body and everything it carries
   std::vector<BodyIndex> path;          // a path (MultibodyModel::PathTo) for single-body walks
 
-  void FitPoses(const MultibodyModel& model) {
-    Fit(X_PC, model, Eigen::Isometry3d::Identity());
-    Fit(X_WC, model, Eigen::Isometry3d::Identity());
-  }
-  void FitMotions(const MultibodyModel& model) {
-    for (auto* motion : {&w, &v, &dw, &dv}) Fit(*motion, model, Eigen::Vector3d::Zero());
-  }
-  void FitForces(const MultibodyModel& model) {
-    Fit(n, model, Eigen::Vector3d::Zero());
-    Fit(f, model, Eigen::Vector3d::Zero());
-  }
-  void FitComposites(const MultibodyModel& model) { Fit(composite, model, BodyInertia()); }
+  void FitJointTransforms(const MultibodyModel& model) { Fit(X_PC, model); }
+  void FitPoses(const MultibodyModel& model) { Fit(X_WC, model); }
+  void FitMotions(const MultibodyModel& model) { Fit(motion, model); }
+  void FitForces(const MultibodyModel& model) { Fit(force, model); }
+  void FitComposites(const MultibodyModel& model) { Fit(composite, model); }
 
  private:
   template <class T>
-  static void Fit(std::vector<T>& entries, const MultibodyModel& model, const std::type_identity_t<T>& value) {
-    if (entries.size() != static_cast<std::size_t>(model.num_bodies())) entries.assign(model.num_bodies(), value);
+  static void Fit(std::vector<T>& entries, const MultibodyModel& model) {
+    if (entries.size() != static_cast<std::size_t>(model.num_bodies())) entries.resize(model.num_bodies());
   }
 };
 

@@ -26,6 +26,17 @@ BodyJoint::BodyJoint(BodyJointType type, const Isometry3d& X_PJ, const Vector3d&
   z_sign_ = axis_J.x() == 0.0 && axis_J.y() == 0.0 ? (axis_J.z() > 0.0 ? 1 : -1) : 0;
 }
 
+Matrix3d BodyJoint::TurnAboutAxis(const Matrix3d& R_AJ, double c, double s) const {
+  // R_JC = c 1 + s [a]× + (1 − c) a aᵀ.
+  const Vector3d& a = axis_J_;
+  const double v = 1.0 - c;
+  Matrix3d R_JC;
+  R_JC << c + a.x() * a.x() * v, a.x() * a.y() * v - a.z() * s, a.x() * a.z() * v + a.y() * s,  //
+      a.y() * a.x() * v + a.z() * s, c + a.y() * a.y() * v, a.y() * a.z() * v - a.x() * s,      //
+      a.z() * a.x() * v - a.y() * s, a.z() * a.y() * v + a.x() * s, c + a.z() * a.z() * v;
+  return R_AJ * R_JC;
+}
+
 MultibodyModel::MultibodyModel(std::vector<MultibodyBody> bodies) : bodies_(std::move(bodies)) {
   const int n = num_bodies();
   body_of_q_.assign(n, BodyIndex());
@@ -54,6 +65,7 @@ MultibodyModel MultibodyModel::FromRobot(const RobotModel& robot) {
   const std::vector<Link>& links = robot.links();
   std::vector<BodyIndex> body_of_link(links.size());
   std::vector<Isometry3d> X_BL(links.size(), Isometry3d::Identity());
+  std::vector<bool> is_body_frame(links.size(), true);
   std::vector<MultibodyBody> bodies(robot.num_positions());
   // joints() is in tree order: a joint's parent link is placed before its child.
   for (const Joint& joint : robot.joints()) {
@@ -61,6 +73,7 @@ MultibodyModel MultibodyModel::FromRobot(const RobotModel& robot) {
     if (joint.type == JointType::kFixed) {
       body_of_link[joint.child_link] = body_of_link[joint.parent_link];
       X_BL[joint.child_link] = X_BJ;
+      is_body_frame[joint.child_link] = false;
       continue;
     }
     MultibodyBody& body = bodies[joint.q_index];
@@ -81,6 +94,7 @@ MultibodyModel MultibodyModel::FromRobot(const RobotModel& robot) {
   MultibodyModel model(std::move(bodies));
   model.body_of_link_ = std::move(body_of_link);
   model.X_BL_ = std::move(X_BL);
+  model.is_body_frame_ = std::move(is_body_frame);
   model.base_inertia_ = base;
   return model;
 }

@@ -71,9 +71,12 @@ class BodyJoint {
   int z_sign_ = 1;  // +1 / -1: the axis is ±z; 0: any other
 
   // The joint transform itself: the joint frame J, given in some frame A (R_AJ, p_AJ), after the
-  // motion, into X (not R_AJ's storage). An axis of ±z (every iiwa joint) only mixes two columns.
-  // Inline: the walks' hot loop.
+  // motion, into X's rotation and translation (its last row stays the [0 0 0 1] every Isometry3d
+  // is built with; X must not be R_AJ's storage). An axis of ±z (every iiwa joint) only mixes two
+  // columns. Inline: the walks' hot loop.
   void Move(const Eigen::Matrix3d& R_AJ, const Eigen::Vector3d& p_AJ, double position, Eigen::Isometry3d& X) const;
+  // Move's rotation about an axis other than ±z (Rodrigues), out of line to keep Move small.
+  Eigen::Matrix3d TurnAboutAxis(const Eigen::Matrix3d& R_AJ, double c, double s) const;
 };
 
 inline void BodyJoint::Move(const Eigen::Matrix3d& R_AJ, const Eigen::Vector3d& p_AJ, double position,
@@ -91,17 +94,9 @@ inline void BodyJoint::Move(const Eigen::Matrix3d& R_AJ, const Eigen::Vector3d& 
       X.linear().col(1) = c * R_AJ.col(1) - sz * R_AJ.col(0);
       X.linear().col(2) = R_AJ.col(2);
     } else {
-      // Rodrigues: R_JC = c 1 + s [a]× + (1 − c) a aᵀ.
-      const Eigen::Vector3d& a = axis_J_;
-      const double v = 1.0 - c;
-      Eigen::Matrix3d R_JC;
-      R_JC << c + a.x() * a.x() * v, a.x() * a.y() * v - a.z() * s, a.x() * a.z() * v + a.y() * s,  //
-          a.y() * a.x() * v + a.z() * s, c + a.y() * a.y() * v, a.y() * a.z() * v - a.x() * s,      //
-          a.z() * a.x() * v - a.y() * s, a.z() * a.y() * v + a.x() * s, c + a.z() * a.z() * v;
-      X.linear().noalias() = R_AJ * R_JC;
+      X.linear() = TurnAboutAxis(R_AJ, c, s);
     }
   }
-  X.makeAffine();
 }
 
 // A follower (URDF <mimic>) as kinematics moves it: multiplier · q(leader) + offset.
@@ -146,6 +141,8 @@ class MultibodyModel {
   int num_links() const { return static_cast<int>(body_of_link_.size()); }
   BodyIndex body_of_link(LinkIndex l) const { return body_of_link_[l.value]; }
   const Eigen::Isometry3d& X_BL(LinkIndex l) const { return X_BL_[l.value]; }
+  // Whether l's frame is its body's frame (X_BL = 1): the root link and each joint's child link.
+  bool is_body_frame(LinkIndex l) const { return is_body_frame_[l.value]; }
   // What the base carries (the links no joint moves), in the root link's frame.
   const BodyInertia& base_inertia() const { return base_inertia_; }
 
@@ -156,6 +153,7 @@ class MultibodyModel {
   bool has_followers_ = false;
   std::vector<BodyIndex> body_of_link_;
   std::vector<Eigen::Isometry3d> X_BL_;
+  std::vector<bool> is_body_frame_;
   BodyInertia base_inertia_;
 };
 
