@@ -24,9 +24,9 @@ double ProjectOnJoint(const BodyJoint& joint, const Vector3d& n, const Vector3d&
 }
 
 // Hands a spatial force [n; f] in body frame C to its parent's frame: f_P = R f, n_P = R n + p × f_P.
-void ForceToParent(const Eigen::Isometry3d& X_PC, Vector3d& n, Vector3d& f) {
-  f = X_PC.linear() * f;
-  n = X_PC.linear() * n + X_PC.translation().cross(f);
+[[gnu::always_inline]] inline void ForceToParent(const Matrix3d& R_PC, const Vector3d& p_PC, Vector3d& n, Vector3d& f) {
+  f = R_PC * f;
+  n = R_PC * n + p_PC.cross(f);
 }
 
 }  // namespace
@@ -35,24 +35,31 @@ void RecursiveNewtonEuler(const MultibodyModel& model, const Eigen::VectorXd& q,
                           const Eigen::VectorXd& qdd, const Vector3d& dv_base_B, MultibodyData& data,
                           Eigen::Ref<Eigen::VectorXd> tau) {
   UpdateJointTransforms(model, q, Followers::kOwnEntry, model.all_bodies(), data);
-  UpdateMotions(model, qd, qdd, Followers::kOwnEntry, dv_base_B, data);
   data.FitForces(model);
   // Each body's net force: the rate of its momentum.
-  for (int b = 0; b < model.num_bodies(); ++b) {
-    const BodyInertia& in = model.bodies()[b].inertia;
-    const BodyMotion& m = data.motion[b];
+  UpdateMotions(model, qd, qdd, Followers::kOwnEntry, dv_base_B, data, [&](BodyIndex b, const BodyMotion& m) {
+    const BodyInertia& in = model.body(b).inertia;
     const Vector3d n_L = in.I_Lo_kgm2 * m.w + in.h_kgm.cross(m.v);  // momentum
     const Vector3d f_L = in.mass_kg * m.v - in.h_kgm.cross(m.w);
-    data.force[b].n.noalias() = in.I_Lo_kgm2 * m.dw + in.h_kgm.cross(m.dv) + m.w.cross(n_L) + m.v.cross(f_L);
-    data.force[b].f.noalias() = in.mass_kg * m.dv - in.h_kgm.cross(m.dw) + m.w.cross(f_L);
-  }
+    // Term by term (the same sums in the same order): as one expression GCC 12 built the cross
+    // products in stack slots that the next load could not take from the store (measured: RNEA
+    // 17 % slower).
+    BodyForce& force = data.force[b.value];
+    force.n = in.I_Lo_kgm2 * m.dw;
+    force.n += in.h_kgm.cross(m.dv);
+    force.n += m.w.cross(n_L);
+    force.n += m.v.cross(f_L);
+    force.f = in.mass_kg * m.dv;
+    force.f -= in.h_kgm.cross(m.dw);
+    force.f += m.w.cross(f_L);
+  });
   // Backward pass: project onto the joint axis, then hand the joint force to the parent.
   for (int b = model.num_bodies(); b-- > 0;) {
     const MultibodyBody& body = model.bodies()[b];
     tau(body.q.value) = ProjectOnJoint(body.joint, data.force[b].n, data.force[b].f);
     if (!body.parent.valid()) continue;
     Vector3d n = data.force[b].n, f = data.force[b].f;
-    ForceToParent(data.X_PC[b], n, f);
+    ForceToParent(data.R_PC[b], data.p_PC[b], n, f);
     data.force[body.parent.value].n += n;
     data.force[body.parent.value].f += f;
   }
@@ -67,8 +74,8 @@ void CompositeRigidBodyMassMatrix(const MultibodyModel& model, MultibodyData& da
   for (int b = nb - 1; b >= 0; --b) {
     if (!bodies[b].parent.valid()) continue;
     const BodyInertia& c = data.composite[b];
-    const Matrix3d& R = data.X_PC[b].linear();
-    const Vector3d& x = data.X_PC[b].translation();
+    const Matrix3d& R = data.R_PC[b];
+    const Vector3d& x = data.p_PC[b];
     const Vector3d Rh = R * c.h_kgm;
     BodyInertia& parent = data.composite[bodies[b].parent.value];
     parent.mass_kg += c.mass_kg;
@@ -92,7 +99,7 @@ void CompositeRigidBodyMassMatrix(const MultibodyModel& model, MultibodyData& da
     Vector3d f = c.mass_kg * v - c.h_kgm.cross(w);
     M(body.q.value, body.q.value) = ProjectOnJoint(body.joint, n, f);
     for (int j = b; bodies[j].parent.valid();) {
-      ForceToParent(data.X_PC[j], n, f);
+      ForceToParent(data.R_PC[j], data.p_PC[j], n, f);
       j = bodies[j].parent.value;
       const double m = ProjectOnJoint(bodies[j].joint, n, f);
       M(body.q.value, bodies[j].q.value) = m;

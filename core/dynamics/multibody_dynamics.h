@@ -14,12 +14,12 @@ namespace ringtoss {
 
 // τ for accelerations qdd at (q, qd), the base at rest with its frame accelerating at dv_base_B
 // (spatial, in the base frame: −R_WBᵀ g puts gravity g on every body). Into tau (num_positions
-// entries); leaves the joint transforms at q in data.X_PC.
+// entries); leaves the joint transforms at q in data.R_PC, p_PC.
 void RecursiveNewtonEuler(const MultibodyModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                           const Eigen::VectorXd& qdd, const Eigen::Vector3d& dv_base_B, MultibodyData& data,
                           Eigen::Ref<Eigen::VectorXd> tau);
 
-// M at the joint transforms data.X_PC (UpdateJointTransforms or UpdatePoses at q first), into M
+// M at the joint transforms data.R_PC, p_PC (UpdateJointTransforms at q first), into M
 // (num_positions square; every entry written).
 void CompositeRigidBodyMassMatrix(const MultibodyModel& model, MultibodyData& data, Eigen::Ref<Eigen::MatrixXd> M);
 

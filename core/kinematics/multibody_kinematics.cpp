@@ -15,7 +15,7 @@ void UpdateJointTransforms(const MultibodyModel& model, const Eigen::VectorXd& q
   data.FitJointTransforms(model);
   for (const BodyIndex b : bodies) {
     const MultibodyBody& body = model.body(b);
-    data.X_PC[b.value] = body.joint.X_PC(BodyPosition(body, q, followers));
+    body.joint.X_PC(BodyPosition(body, q, followers), data.R_PC[b.value], data.p_PC[b.value]);
   }
 }
 
@@ -49,45 +49,6 @@ void AddJacobianColumns(const MultibodyModel& model, const MultibodyData& data, 
       J.col(body.follows->leader.value) += body.follows->multiplier * motion;
     } else {
       J.col(body.q.value) += motion;
-    }
-  }
-}
-
-void UpdateMotions(const MultibodyModel& model, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                   Followers followers, const Vector3d& dv_base_B, MultibodyData& data) {
-  data.FitMotions(model);
-  for (const BodyIndex b : model.all_bodies()) {
-    const MultibodyBody& body = model.body(b);
-    const int i = b.value;
-    const Matrix3d& R_PC = data.X_PC[i].linear();
-    const Vector3d& p_PC = data.X_PC[i].translation();
-    BodyMotion& m = data.motion[i];
-    Vector3d& w = m.w;
-    Vector3d& v = m.v;
-    Vector3d& dw = m.dw;
-    Vector3d& dv = m.dv;
-    if (!body.parent.valid()) {
-      w.setZero();
-      v.setZero();
-      dw.setZero();
-      dv.noalias() = R_PC.transpose() * dv_base_B;
-    } else {
-      const BodyMotion& p = data.motion[body.parent.value];
-      w.noalias() = R_PC.transpose() * p.w;
-      v.noalias() = R_PC.transpose() * (p.v + p.w.cross(p_PC));
-      dw.noalias() = R_PC.transpose() * p.dw;
-      dv.noalias() = R_PC.transpose() * (p.dv + p.dw.cross(p_PC));
-    }
-    const Vector3d& axis = body.joint.axis_J();
-    const Vector3d s_qd = axis * BodyRate(body, qd, followers);
-    const Vector3d s_qdd = axis * BodyRate(body, qdd, followers);
-    if (body.joint.type() == BodyJointType::kRevolute) {
-      w += s_qd;
-      dw += s_qdd + w.cross(s_qd);
-      dv += v.cross(s_qd);
-    } else {
-      v += s_qd;
-      dv += s_qdd + w.cross(s_qd);
     }
   }
 }

@@ -32,7 +32,7 @@ inline double BodyRate(const MultibodyBody& body, const Eigen::VectorXd& qd, Fol
   return qd(body.q.value);
 }
 
-// data.X_PC of `bodies`.
+// The joint transforms data.R_PC, p_PC of `bodies`.
 void UpdateJointTransforms(const MultibodyModel& model, const Eigen::VectorXd& q, Followers followers,
                            std::span<const BodyIndex> bodies, MultibodyData& data);
 // The world poses X_WC (one per body of the model) of `bodies`: parents first, each one's parent
@@ -75,10 +75,51 @@ void AddJacobianColumns(const MultibodyModel& model, const MultibodyData& data, 
                         const Eigen::Vector3d& p_WF, Followers followers,
                         Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J);
 
-// The forward pass: data.motion of every body from data.X_PC (UpdateJointTransforms at q
-// first), the base at rest with its frame accelerating at dv_base_B (base
-// frame; RNEA's gravity enters as −g).
+// The forward pass: data.motion of every body from data.R_PC, p_PC (UpdateJointTransforms at q
+// first), the base at rest with its frame accelerating at dv_base_B (base frame; RNEA's gravity
+// enters as −g). Calls after_body(b, motion) as soon as body b's motion is known (RNEA takes the
+// body's force there, while the motion is at hand: measured, a second loop costs it 2-4 %).
+template <class AfterBody>
 void UpdateMotions(const MultibodyModel& model, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                   Followers followers, const Eigen::Vector3d& dv_base_B, MultibodyData& data);
+                   Followers followers, const Eigen::Vector3d& dv_base_B, MultibodyData& data,
+                   AfterBody&& after_body) {
+  data.FitMotions(model);
+  for (const BodyIndex b : model.all_bodies()) {
+    const MultibodyBody& body = model.body(b);
+    const int i = b.value;
+    const Eigen::Matrix3d& R_PC = data.R_PC[i];
+    const Eigen::Vector3d& p_PC = data.p_PC[i];
+    BodyMotion& m = data.motion[i];
+    if (!body.parent.valid()) {
+      m.w.setZero();
+      m.v.setZero();
+      m.dw.setZero();
+      m.dv.noalias() = R_PC.transpose() * dv_base_B;
+    } else {
+      const BodyMotion& p = data.motion[body.parent.value];
+      m.w.noalias() = R_PC.transpose() * p.w;
+      m.v.noalias() = R_PC.transpose() * (p.v + p.w.cross(p_PC));
+      m.dw.noalias() = R_PC.transpose() * p.dw;
+      m.dv.noalias() = R_PC.transpose() * (p.dv + p.dw.cross(p_PC));
+    }
+    const Eigen::Vector3d& axis = body.joint.axis_J();
+    const Eigen::Vector3d s_qd = axis * BodyRate(body, qd, followers);
+    const Eigen::Vector3d s_qdd = axis * BodyRate(body, qdd, followers);
+    if (body.joint.type() == BodyJointType::kRevolute) {
+      m.w += s_qd;
+      m.dw += s_qdd + m.w.cross(s_qd);
+      m.dv += m.v.cross(s_qd);
+    } else {
+      m.v += s_qd;
+      m.dv += s_qdd + m.w.cross(s_qd);
+    }
+    after_body(b, m);
+  }
+}
+
+inline void UpdateMotions(const MultibodyModel& model, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                          Followers followers, const Eigen::Vector3d& dv_base_B, MultibodyData& data) {
+  UpdateMotions(model, qd, qdd, followers, dv_base_B, data, [](BodyIndex, const BodyMotion&) {});
+}
 
 }  // namespace ringtoss

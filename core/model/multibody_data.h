@@ -35,14 +35,20 @@ struct MultibodyData {
     path.reserve(model.num_bodies());
   }
 
-  std::vector<Eigen::Isometry3d> X_PC;  // its frame in its parent's: the joint transform at q
+  // Its frame in its parent's, the joint transform at q (rotation and translation kept apart: the
+  // dynamics read them back as whole 3×3s, which an Isometry3d's 4×4 layout slows).
+  std::vector<Eigen::Matrix3d> R_PC;
+  std::vector<Eigen::Vector3d> p_PC;
   std::vector<Eigen::Isometry3d> X_WC;  // its frame in the world
   std::vector<BodyMotion> motion;
   std::vector<BodyForce> force;         // RNEA: the force its joint transmits
   std::vector<BodyInertia> composite;   // CRBA: the body and everything it carries
   std::vector<BodyIndex> path;          // a path (MultibodyModel::PathTo) for single-body walks
 
-  void FitJointTransforms(const MultibodyModel& model) { Fit(X_PC, model); }
+  void FitJointTransforms(const MultibodyModel& model) {
+    Fit(R_PC, model);
+    Fit(p_PC, model);
+  }
   void FitPoses(const MultibodyModel& model) { Fit(X_WC, model); }
   void FitMotions(const MultibodyModel& model) { Fit(motion, model); }
   void FitForces(const MultibodyModel& model) { Fit(force, model); }

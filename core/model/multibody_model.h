@@ -31,7 +31,7 @@ struct BodyInertia {
 
   // Adds a rigid part of mass m whose centre-of-mass frame is X_BCm, with inertia I_Cm about its
   // centre in its own axes.
-  void Add(double mass_kg, const Eigen::Isometry3d& X_BCm, const Eigen::Matrix3d& I_Cm_kgm2);
+  void Add(double part_mass_kg, const Eigen::Isometry3d& X_BCm, const Eigen::Matrix3d& I_Cm_kgm2);
 };
 
 enum class BodyJointType { kRevolute, kPrismatic };  // a continuous joint is revolute here
@@ -49,13 +49,17 @@ class BodyJoint {
   // The body frame C in its parent P at joint position `position` (rad or m): X_PJ · motion.
   Eigen::Isometry3d X_PC(double position) const {
     Eigen::Isometry3d X_PC;
-    Move(X_PJ_.linear(), X_PJ_.translation(), position, X_PC);
+    Move(X_PJ_.linear(), X_PJ_.translation(), position, X_PC.linear(), X_PC.translation());
     return X_PC;
+  }
+  // The same into a rotation and a translation.
+  void X_PC(double position, Eigen::Matrix3d& R_PC, Eigen::Vector3d& p_PC) const {
+    Move(X_PJ_.linear(), X_PJ_.translation(), position, R_PC, p_PC);
   }
   // C in any frame A, from P's pose X_AP there, into X_AC: X_AP · X_PJ · motion, the motion
   // applied to A's copy of J, so that a walk down the tree composes one product per body.
   void X_AC(const Eigen::Isometry3d& X_AP, double position, Eigen::Isometry3d& X_AC) const {
-    Move(X_AP.linear() * X_PJ_.linear(), X_AP * X_PJ_.translation(), position, X_AC);
+    Move(X_AP.linear() * X_PJ_.linear(), X_AP * X_PJ_.translation(), position, X_AC.linear(), X_AC.translation());
   }
   // The axis in a frame A, from the body's orientation R_AC there.
   Eigen::Vector3d AxisIn(const Eigen::Matrix3d& R_AC) const {
@@ -71,30 +75,33 @@ class BodyJoint {
   int z_sign_ = 1;  // +1 / -1: the axis is ±z; 0: any other
 
   // The joint transform itself: the joint frame J, given in some frame A (R_AJ, p_AJ), after the
-  // motion, into X's rotation and translation (its last row stays the [0 0 0 1] every Isometry3d
-  // is built with; X must not be R_AJ's storage). An axis of ±z (every iiwa joint) only mixes two
-  // columns. Inline: the walks' hot loop.
-  void Move(const Eigen::Matrix3d& R_AJ, const Eigen::Vector3d& p_AJ, double position, Eigen::Isometry3d& X) const;
+  // motion: C in A, into R_AC and p_AC (a Matrix3d and a Vector3d, or an Isometry3d's blocks; not
+  // R_AJ's storage). An axis of ±z (every iiwa joint) only mixes two columns. Always inline: the
+  // walks' hot loop (measured: GCC 12 left it a call, RNEA 8 % and CRBA 7 % slower).
+  template <class Rotation, class Translation>
+  [[gnu::always_inline]] void Move(const Eigen::Matrix3d& R_AJ, const Eigen::Vector3d& p_AJ, double position,
+                                   Rotation&& R_AC, Translation&& p_AC) const;
   // Move's rotation about an axis other than ±z (Rodrigues), out of line to keep Move small.
   Eigen::Matrix3d TurnAboutAxis(const Eigen::Matrix3d& R_AJ, double c, double s) const;
 };
 
+template <class Rotation, class Translation>
 inline void BodyJoint::Move(const Eigen::Matrix3d& R_AJ, const Eigen::Vector3d& p_AJ, double position,
-                            Eigen::Isometry3d& X) const {
-  X.translation() = p_AJ;
+                            Rotation&& R_AC, Translation&& p_AC) const {
+  p_AC = p_AJ;
   if (type_ == BodyJointType::kPrismatic) {
-    X.linear() = R_AJ;
-    X.translation().noalias() += R_AJ * (position * axis_J_);
+    R_AC = R_AJ;
+    p_AC.noalias() += R_AJ * (position * axis_J_);
   } else {
     const double s = std::sin(position);
     const double c = std::cos(position);
     if (z_sign_ != 0) {
       const double sz = z_sign_ > 0 ? s : -s;
-      X.linear().col(0) = c * R_AJ.col(0) + sz * R_AJ.col(1);
-      X.linear().col(1) = c * R_AJ.col(1) - sz * R_AJ.col(0);
-      X.linear().col(2) = R_AJ.col(2);
+      R_AC.col(0) = c * R_AJ.col(0) + sz * R_AJ.col(1);
+      R_AC.col(1) = c * R_AJ.col(1) - sz * R_AJ.col(0);
+      R_AC.col(2) = R_AJ.col(2);
     } else {
-      X.linear() = TurnAboutAxis(R_AJ, c, s);
+      R_AC = TurnAboutAxis(R_AJ, c, s);
     }
   }
 }

@@ -71,18 +71,13 @@ RobotMultibody::RobotMultibody(const RobotModel& model, const Eigen::Isometry3d&
   primary_link_.assign(num_bodies, -1);
   std::vector<Eigen::Isometry3d> X_LbL(num_links, Eigen::Isometry3d::Identity());  // link in its primary link
 
-  // Links come parents first, so one pass assigns every link to its body.
+  // Which body each link rides on, and where: the compiled model's (body k moves q entry k).
+  const MultibodyModel& bodies = model.multibody();
   for (int l = 0; l < num_links; ++l) {
-    const Link& link = model.links()[l];
-    if (link.parent_joint < 0) continue;
-    const Joint& joint = model.joints()[link.parent_joint];
-    if (joint.type == JointType::kFixed) {
-      body_of_link_[l] = body_of_link_[joint.parent_link];
-      X_LbL[l] = X_LbL[joint.parent_link] * joint.X_PJ;
-    } else {
-      body_of_link_[l] = joint.q_index;
-      primary_link_[joint.q_index] = l;
-    }
+    const LinkIndex link(l);
+    body_of_link_[l] = bodies.body_of_link(link).value;
+    X_LbL[l] = bodies.X_BL(link);
+    if (body_of_link_[l] >= 0 && bodies.is_body_frame(link)) primary_link_[body_of_link_[l]] = l;
   }
 
   // Merge the inertials of each body in its primary link's frame.

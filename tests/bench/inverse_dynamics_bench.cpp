@@ -95,15 +95,20 @@ void BenchCompute(benchmark::State& state, const RobotModel& model) {
   const std::vector<State> pool = StatePool(model);
   const Eigen::Vector3d gravity_W(0, 0, kGravity);
   const Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  // Into a τ the caller keeps (the control loop's form; Compute's by-value form allocates it).
+  VectorXd tau(model.num_positions());
 #ifdef RINGTOSS_COUNTS_MALLOC
   const long before = g_malloc_calls.load();
-  for (const State& s : pool) benchmark::DoNotOptimize(dynamics.Compute(s.q, s.qd, s.qdd, gravity_W, X_WB).data());
+  for (const State& s : pool) {
+    dynamics.Compute(s.q, s.qd, s.qdd, gravity_W, X_WB, tau);
+    benchmark::DoNotOptimize(tau.data());
+  }
   state.counters["heap_allocs_per_call"] = static_cast<double>(g_malloc_calls.load() - before) / kPoolSize;
 #endif
   std::size_t i = 0;
   for (auto _ : state) {
     const State& s = pool[i++ % kPoolSize];
-    const VectorXd& tau = dynamics.Compute(s.q, s.qd, s.qdd, gravity_W, X_WB);
+    dynamics.Compute(s.q, s.qd, s.qdd, gravity_W, X_WB, tau);
     benchmark::DoNotOptimize(tau.data());
     benchmark::ClobberMemory();
   }
