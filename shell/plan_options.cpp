@@ -24,7 +24,7 @@ const char* const kPlanOptionsHelp =
     "Options: --strategy circular|sampled (default circular: one joint turns, the study's best;\n"
     "sampled: the study's Algorithm 1, release positions sampled near the robot and a spline\n"
     "trajectory optimised with NLopt), --joint NAME (the circular throw's joint, default\n"
-    "iiwa_joint_1), --travel DEG (its angular travel; default as much of its range as is left,\n"
+    "robot.throw_joints), --travel DEG (its angular travel; default as much of its range as is left,\n"
     "up to half a turn), --grasp auto|push|sling (the gripper behind the ring along the throw, or\n"
     "ahead of it; auto, the default, plans both and keeps the one whose hand stays further from\n"
     "the ring's predicted flight), --min-clearance M (the closest the robot may come to the scene, to\n"
@@ -33,9 +33,6 @@ const char* const kPlanOptionsHelp =
 
 TossPlanOptions OptionsFromArgs(const Session& session, const Args& args) {
   TossPlanOptions o;
-  o.time_step_s = session.time_step_overridden ? session.physics_settings.time_step_s
-                                               : session.scene->scene().time_step_s;
-  o.gripper_speed_mps = session.physics_settings.gripper_speed_mps;
   if (args.has("--strategy")) o.strategy = ParseThrowStrategy(args.word("--strategy"));
   if (args.has("--joint")) o.circular.joint_name = args.word("--joint");
   if (args.has("--travel")) {
@@ -46,7 +43,6 @@ TossPlanOptions OptionsFromArgs(const Session& session, const Args& args) {
     o.circular.travel_rad = travel_deg * kRadPerDeg;
   }
   if (args.has("--grasp") && args.word("--grasp") != "auto") o.grasp_style = ParseGraspStyle(args.word("--grasp"));
-  o.gripper_open_speed_mps = session.physics_settings.gripper_open_speed_mps;
   o.min_clearance_m = session.scene->scene().min_clearance_m;
   if (args.has("--min-clearance")) {
     const double m = args.number("--min-clearance");

@@ -7,18 +7,9 @@
 
 namespace ringtoss {
 
-std::vector<int> FingerQIndices(const RobotModel& robot, int hand_link) {
-  std::vector<int> out;
-  for (int k = 0; k < robot.num_positions(); ++k) {
-    const Joint& joint = robot.joints()[robot.movable_joints()[k]];
-    if (joint.type == JointType::kPrismatic && joint.parent_link == hand_link) out.push_back(k);
-  }
-  return out;
-}
-
 std::vector<std::pair<double, double>> FingerPath(const RobotModel& robot, const TossPlan& plan,
                                                   const Eigen::VectorXd& q_start) {
-  const std::vector<int> fingers = FingerQIndices(robot, plan.grasp.hand_link);
+  const std::vector<int>& fingers = plan.grasp.finger_q_indices;
   if (fingers.empty()) return {};
   const JointLimits& lim = robot.joints()[robot.movable_joints()[fingers.front()]].limits;
   const GraspPlan& g = plan.grasp;
@@ -27,7 +18,7 @@ std::vector<std::pair<double, double>> FingerPath(const RobotModel& robot, const
   const double q_on_held = q_of_width(g.held_width_m);
   double grasp_start_s = 0.0;
   for (const PlanSegment& s : plan.segments) {
-    if (s.phase == "close") grasp_start_s = s.start_time_s;
+    if (s.phase == PlanPhase::kClose) grasp_start_s = s.start_time_s;
   }
   std::vector<std::pair<double, double>> path{{plan.knots.front().t_s, q_start(fingers.front())}};
   double q = q_start(fingers.front());
@@ -54,7 +45,7 @@ std::vector<std::pair<double, double>> FingerPath(const RobotModel& robot, const
     target = q_of_width(k.gripper_width_m);
     const bool holding = t >= grasp_start_s - 1e-12 && t < plan.release_command_time_s - 1e-12;
     if (holding) target = std::max(target, q_on_held);
-    speed = target < q ? plan.options.gripper_speed_mps : plan.options.gripper_open_speed_mps;
+    speed = target < q ? plan.simulation.gripper_speed_mps : plan.simulation.gripper_open_speed_mps;
   }
   advance_to(std::max(t, plan.end_time_s) + 10.0);
   return path;
@@ -65,26 +56,26 @@ MotionToCheck TossPlanMotion(const Scene& scene, const RobotModel& robot, const 
   MotionToCheck m;
   m.arm = &trajectory;
   m.q_other = q_start;
-  m.finger_q_indices = FingerQIndices(robot, plan.grasp.hand_link);
+  m.finger_q_indices = plan.grasp.finger_q_indices;
   m.finger_q_path = FingerPath(robot, plan, q_start);
   HeldObjectSchedule held;
   held.hand_link = plan.grasp.held_in_hand.link;
   held.X_LH = plan.grasp.held_in_hand.X_LF;
   for (const PlanSegment& s : plan.segments) {
-    if (s.phase == "grasp") {
+    if (s.phase == PlanPhase::kGrasp) {
       held.approach_s = s.start_time_s;
-    } else if (s.phase == "close") {
+    } else if (s.phase == PlanPhase::kClose) {
       held.grasp_start_s = s.start_time_s;
       held.attached_s = s.end_time_s;
-    } else if (s.phase == "lift") {
+    } else if (s.phase == PlanPhase::kLift) {
       held.lifted_s = s.end_time_s;
     }
   }
   held.release_s = plan.release_time_s;
   m.held = held;
-  for (const PlanSegment& s : plan.segments) m.segments.push_back({s.phase, s.start_time_s, s.end_time_s});
+  for (const PlanSegment& s : plan.segments) m.segments.push_back({PlanPhaseName(s.phase), s.start_time_s, s.end_time_s});
   m.X_WBase = scene.robot.X_WBase;
-  m.time_step_s = plan.options.time_step_s;
+  m.time_step_s = plan.simulation.time_step_s;
   m.threshold_m = threshold_m;
   return m;
 }

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/flight/flight.h"
+#include "core/grasp/pad_shape.h"
 #include "core/errors.h"
 #include "core/kinematics/kinematics.h"
 #include "core/physics/ring_shape.h"
@@ -27,7 +28,7 @@ constexpr double kDropAwayRamp_s = 0.02;  // from zero to full acceleration
 constexpr double kStopTimeConstant_s = 0.1;
 constexpr double kSpeedBound_s = 0.05;
 // The clearance check covers the first part of the flight, while the hand is near the ring, with
-// the fingers opening at the physics world's speed (PhysicsSettings::gripper_open_speed_mps).
+// the fingers opening at the world's speed (SimulationSettings::gripper_open_speed_mps).
 constexpr double kClearanceWindow_s = 0.3;
 // From when the opening pads have left the tube (8 mm at 0.42 m/s): before, they touch it by design.
 constexpr double kClearanceStart_s = 0.02;
@@ -117,7 +118,7 @@ std::vector<Eigen::VectorXd> StraightLine(const RobotModel& robot, const Scene& 
     X.translation() = X_WFrom.translation() + (X_WTo.translation() - X_WFrom.translation()) * (double(i) / pieces);
     const PoseIkResult r = solver.Solve(X, seed, ik);
     if (!r.solved) {
-      throw PlanError("the straight move of the hand is out of reach at " + std::to_string(i) + "/" +
+      throw PlanError(PlanFailure::kOutOfReach, "the straight move of the hand is out of reach at " + std::to_string(i) + "/" +
                       std::to_string(pieces) + " of the way (" + ShortestText(r.position_error_m) + " m off)");
     }
     seed = r.q;
@@ -130,7 +131,7 @@ std::vector<Eigen::VectorXd> StraightLine(const RobotModel& robot, const Scene& 
 // "during the lift" for a plan time.
 std::string SegmentAtText(const TossPlan& plan, double t_s) {
   for (const PlanSegment& s : plan.segments) {
-    if (t_s >= s.start_time_s - 1e-12 && t_s <= s.end_time_s + 1e-12) return "during the " + s.phase;
+    if (t_s >= s.start_time_s - 1e-12 && t_s <= s.end_time_s + 1e-12) return std::string("during the ") + PlanPhaseName(s.phase);
   }
   return "after the plan";
 }
@@ -150,7 +151,7 @@ void FollowThrough(const RobotModel& robot, const Scene& scene, const GraspPlan&
                    const std::vector<int>& arm, const TossPlanOptions& options, double fall_fraction,
                    double backoff_mps2, KnotBuilder& b) {
   const int n = static_cast<int>(arm.size());
-  const double h = options.time_step_s;
+  const double h = scene.simulation.time_step_s;
   const int link = grasp.held_in_hand.link;
   const Eigen::Vector3d p_LH = grasp.held_in_hand.X_LF.translation();
   Eigen::VectorXd q = throw_plan.q_release;
@@ -224,7 +225,7 @@ void FollowThrough(const RobotModel& robot, const Scene& scene, const GraspPlan&
       b.Add(t0 + k * h, b.Arm(q), b.Arm(qd), qdd_arm);
     }
   }
-  throw PlanError("the arm does not come to rest within " + ShortestText(kMaxStop_s) + " s after the drop-away");
+  throw PlanError(PlanFailure::kNoRoomToStop, "the arm does not come to rest within " + ShortestText(kMaxStop_s) + " s after the drop-away");
 }
 
 
@@ -266,38 +267,29 @@ std::vector<TrajectoryKnot> KnotsFrom(const std::vector<TrajectoryKnot>& knots, 
 }
 
 // The smallest distance between the flying body (the release state's discrete flight, spinning
-// as released) and the hand and fingers (their boxes, sampled at corners, edge and face centres),
+// as released) and the hand and fingers (their shapes, sampled on their surfaces: pad_shape.h),
 // from kClearanceStart_s to kClearanceWindow_s after the release, with the fingers opening at the world's open speed
 // from the tube. The follow-through's knots are `knots` (absolute times; the release at t_release).
 double FollowThroughClearance(const RobotModel& robot, const Scene& scene, const GraspPlan& grasp,
                               const ThrowPlan& throw_plan, const std::vector<std::string>& joint_names,
                               const std::vector<int>& arm, const std::vector<TrajectoryKnot>& knots,
-                              double t_release_s, const TossPlanOptions& options) {
+                              double t_release_s) {
   const std::vector<TrajectoryKnot> tail = KnotsFrom(knots, t_release_s);
   if (tail.size() < 2) return std::numeric_limits<double>::infinity();
   const JointTrajectory traj(robot, joint_names, tail);
-  // The hand link and the finger links with their box shapes.
+  // The hand link, the finger links and the pad links with every collision shape.
+  const ResolvedRoles roles = ResolveRobotRoles(robot, scene.robot.roles);
   std::vector<int> links = {grasp.hand_link};
-  std::vector<int> finger_q;
-  for (int k = 0; k < robot.num_positions(); ++k) {
-    const Joint& joint = robot.joints()[robot.movable_joints()[k]];
-    if (joint.type == JointType::kPrismatic && joint.parent_link == grasp.hand_link) {
-      links.push_back(joint.child_link);
-      finger_q.push_back(k);
+  for (const FingerRole& f : roles.fingers) {
+    for (const int link : {robot.joints()[f.joint].child_link, f.pad_link}) {
+      if (std::find(links.begin(), links.end(), link) == links.end()) links.push_back(link);
     }
   }
+  const std::vector<int>& finger_q = grasp.finger_q_indices;
   std::vector<std::pair<int, Eigen::Vector3d>> points_L;  // (link, point in the link frame)
   for (int link : links) {
     for (const CollisionShape& shape : robot.links()[link].collisions) {
-      if (shape.type != ShapeType::kBox) continue;
-      for (int i = -1; i <= 1; ++i) {
-        for (int j = -1; j <= 1; ++j) {
-          for (int k = -1; k <= 1; ++k) {
-            const Eigen::Vector3d u(i, j, k);
-            points_L.push_back({link, shape.X_LS * Eigen::Vector3d(0.5 * u.cwiseProduct(shape.box_size_m))});
-          }
-        }
-      }
+      for (const Eigen::Vector3d& p_S : ShapeSamplePoints(shape)) points_L.push_back({link, shape.X_LS * p_S});
     }
   }
   const JointLimits& finger_limits = robot.joints()[robot.movable_joints()[finger_q.front()]].limits;
@@ -306,15 +298,15 @@ double FollowThroughClearance(const RobotModel& robot, const Scene& scene, const
   Eigen::VectorXd q = throw_plan.q_release;
   double clearance_m = std::numeric_limits<double>::infinity();
   const Eigen::Vector3d p0 = throw_plan.X_WHeld_release.translation();
-  for (double t = kClearanceStart_s; t <= kClearanceWindow_s + 1e-12; t += options.time_step_s) {
+  for (double t = kClearanceStart_s; t <= kClearanceWindow_s + 1e-12; t += scene.simulation.time_step_s) {
     const JointSample s = traj.Sample(std::min(t_release_s + t, traj.end_time_s()));
     for (size_t i = 0; i < arm.size(); ++i) q(arm[i]) = s.q(i);
-    const double q_finger = std::min(finger_limits.upper, q_on_tube + options.gripper_open_speed_mps * t);
+    const double q_finger = std::min(finger_limits.upper, q_on_tube + scene.simulation.gripper_open_speed_mps * t);
     for (int k : finger_q) q(k) = q_finger;
     const std::vector<Eigen::Isometry3d> X_WL = ComputeLinkPoses(robot, q, scene.robot.X_WBase);
-    const int step = static_cast<int>(std::round(t / options.time_step_s));
+    const int step = static_cast<int>(std::round(t / scene.simulation.time_step_s));
     Eigen::Isometry3d X_WRing = throw_plan.X_WHeld_release;
-    X_WRing.translation() = DiscreteFlightPosition(p0, throw_plan.v_release_W, scene.gravity_W, options.time_step_s, step);
+    X_WRing.translation() = DiscreteFlightPosition(p0, throw_plan.v_release_W, scene.gravity_W, scene.simulation.time_step_s, step);
     const double w = throw_plan.w_release_W.norm();
     if (w > 0) X_WRing.linear() = Eigen::AngleAxisd(w * t, throw_plan.w_release_W / w).toRotationMatrix() * X_WRing.linear();
     const Eigen::Isometry3d X_RingW = X_WRing.inverse();
@@ -336,7 +328,7 @@ void CheckStartPose(const CollisionModel& model, const Scene& scene, const Robot
                     double min_clearance_m) {
   const ClearanceEvent e = ConfigurationClearance(model, robot, q, scene.robot.X_WBase);
   if (e.found() && e.distance_m < min_clearance_m) {
-    throw PlanError("the robot's start pose " +
+    throw PlanError(PlanFailure::kClearance, "the robot's start pose " +
                     (e.distance_m < 0.0 ? "already has " + e.name_a + " " + FixedText(-e.distance_m) + " m inside " + e.name_b
                                         : "brings " + e.name_a + " within " + FixedText(e.distance_m) + " m of " + e.name_b) +
                     " (minimum clearance " + ShortestText(min_clearance_m) + " m)");
@@ -345,25 +337,20 @@ void CheckStartPose(const CollisionModel& model, const Scene& scene, const Robot
 
 }  // namespace
 
-std::vector<int> ArmQIndices(const RobotModel& robot) {
-  std::vector<int> arm;
-  for (int k = 0; k < robot.num_positions(); ++k) {
-    const JointType type = robot.joints()[robot.movable_joints()[k]].type;
-    if (type == JointType::kRevolute || type == JointType::kContinuous) arm.push_back(k);
-  }
-  return arm;
+std::vector<int> ArmQIndices(const RobotModel& robot, const Scene& scene) {
+  return ResolveRobotRoles(robot, scene.robot.roles).arm_q_indices;
 }
 
 ThrowContext MakeThrowContext(const Scene& scene, const RobotModel& robot, const GraspPlan& grasp,
-                              GraspStyle grasp_style, double time_step_s) {
+                              GraspStyle grasp_style) {
   ThrowContext c;
   c.robot = &robot;
   c.scene = &scene;
   c.held_in_hand = grasp.held_in_hand;
   c.q_seed = grasp.q_lift;
-  c.arm_q_indices = ArmQIndices(robot);
+  c.arm_q_indices = ArmQIndices(robot, scene);
   c.p_goal_W = ThrowGoal(scene);
-  c.time_step_s = time_step_s;
+  c.time_step_s = scene.simulation.time_step_s;
   c.grasp_style = grasp_style;
   return c;
 }
@@ -383,23 +370,21 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
   if (!(fv > 0.0 && fv <= 1.0) || !(fa > 0.0 && fa <= 1.0)) {
     throw InputError("move limit fractions must be in (0, 1]");
   }
-  if (!TimeStepInRange(options.time_step_s)) {
-    throw InputError("time step must be >= " + ShortestText(kMinTimeStep_s) + " and <= " +
-                     ShortestText(kMaxTimeStep_s) + " s, got " + ShortestText(options.time_step_s));
-  }
+  CheckSimulationSettings(scene.simulation);
   CheckMinClearance(options.min_clearance_m);
   TossPlan plan;
   plan.options = options;
+  plan.simulation = scene.simulation;
   plan.grasp = grasp;
   plan.throw_plan = throw_plan;
-  plan.arm_q_indices = ArmQIndices(robot);
+  plan.arm_q_indices = ArmQIndices(robot, scene);
   for (int k : plan.arm_q_indices) plan.joint_names.push_back(robot.joints()[robot.movable_joints()[k]].name);
   if (plan.joint_names != throw_plan.joint_names) {
     throw InputError("the throw plan commands other joints than the arm's");
   }
   plan.p_goal_W = ThrowGoal(scene);
   KnotBuilder b(robot, plan.arm_q_indices);
-  auto segment = [&](const std::string& phase) { plan.segments.push_back({phase, b.now_s(), b.now_s()}); };
+  auto segment = [&](PlanPhase phase) { plan.segments.push_back({phase, b.now_s(), b.now_s()}); };
   auto close_segment = [&] { plan.segments.back().end_time_s = b.now_s(); };
   // The hand straight from one held-frame pose to another, at the approach speed (or slower, to
   // stay within the move limits).
@@ -463,7 +448,7 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
       known = &planned;
     }
     if (known->waypoints_arm.empty()) {
-      throw PlanError(std::string("no move ") + what + " keeps " + ShortestText(options.min_clearance_m) +
+      throw PlanError(PlanFailure::kClearance, std::string("no move ") + what + " keeps " + ShortestText(options.min_clearance_m) +
                       " m of clearance (OMPL RRTConnect found no path)");
     }
     const std::vector<Eigen::VectorXd> waypoints = known->waypoints_arm;
@@ -477,51 +462,51 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
   };
 
   // pregrasp: open the fingers, move to the pregrasp pose.
-  b.Rest(0.0, b.Arm(q_start), "pregrasp").gripper_width_m = grasp.open_width_m;
-  segment("pregrasp");
+  b.Rest(0.0, b.Arm(q_start), PlanPhaseName(PlanPhase::kPregrasp)).gripper_width_m = grasp.open_width_m;
+  segment(PlanPhase::kPregrasp);
   // Opening takes (open − current gap)/speed at most; wait for it before moving.
   {
     Eigen::VectorXd q_open = q_start;
-    for (int k : FingerQIndices(robot, grasp.hand_link)) q_open(k) = grasp.q_pregrasp(k);
+    for (int k : grasp.finger_q_indices) q_open(k) = grasp.q_pregrasp(k);
     transit(q_open, grasp.q_pregrasp, false, "to the pregrasp");
   }
   close_segment();
 
   // grasp: straight in along the fingers.
-  segment("grasp");
-  b.knots().back().phase = "grasp";
+  segment(PlanPhase::kGrasp);
+  b.knots().back().phase = PlanPhaseName(PlanPhase::kGrasp);
   straight_move(grasp.X_WHeld_pregrasp, grasp.X_WHeld_grasp, grasp.q_pregrasp, grasp.q_grasp);
   close_segment();
 
   // close: squeeze; the fingers travel (open − ring)/2 each at the gripper speed, then settle.
-  segment("close");
-  b.knots().back().phase = "close";
+  segment(PlanPhase::kClose);
+  b.knots().back().phase = PlanPhaseName(PlanPhase::kClose);
   b.knots().back().gripper_width_m = grasp.closed_width_m;
-  const double close_s = 0.5 * (grasp.open_width_m - grasp.held_width_m) / options.gripper_speed_mps + options.close_settle_s;
+  const double close_s = 0.5 * (grasp.open_width_m - grasp.held_width_m) / scene.simulation.gripper_speed_mps + options.close_settle_s;
   b.Rest(b.now_s() + close_s, b.Arm(grasp.q_grasp));
   close_segment();
 
   // lift: straight up.
-  segment("lift");
-  b.knots().back().phase = "lift";
+  segment(PlanPhase::kLift);
+  b.knots().back().phase = PlanPhaseName(PlanPhase::kLift);
   straight_move(grasp.X_WHeld_grasp, grasp.X_WHeld_lift, grasp.q_grasp, grasp.q_lift);
   close_segment();
 
   // pre-throw: slowly to the throw's start, then settle there.
-  segment("pre-throw");
-  b.knots().back().phase = "pre-throw";
+  segment(PlanPhase::kPreThrow);
+  b.knots().back().phase = PlanPhaseName(PlanPhase::kPreThrow);
   const Eigen::VectorXd q_throw0 = b.Arm(throw_plan.q_start);
   {
     Eigen::VectorXd q_to = grasp.q_lift;
     for (size_t i = 0; i < plan.arm_q_indices.size(); ++i) q_to(plan.arm_q_indices[i]) = q_throw0(static_cast<Eigen::Index>(i));
     transit(grasp.q_lift, q_to, true, "to the throw's start");
-    b.knots().back().phase = "settle";
+    b.knots().back().phase = PlanPhaseName(PlanPhase::kSettle);
   }
   close_segment();
-  segment("settle");
+  segment(PlanPhase::kSettle);
   // The throw starts on the simulator's step grid, so that its release does too.
   {
-    const double h = options.time_step_s;
+    const double h = scene.simulation.time_step_s;
     const double throw_start_s = std::ceil((b.now_s() + std::max(options.prethrow_settle_s, kAccelerationRamp_s)) / h - 1e-9) * h;
     b.Rest(throw_start_s - kAccelerationRamp_s, q_throw0);
   }
@@ -533,15 +518,15 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
     throw InputError("the throw plan does not start at rest at its q_start");
   }
   plan.throw_start_time_s = b.now_s() + kAccelerationRamp_s;
-  segment("throw");
-  const double lag_s = options.release_lag_s < 0.0 ? options.time_step_s : options.release_lag_s;
+  segment(PlanPhase::kThrow);
+  const double lag_s = options.release_lag_s < 0.0 ? scene.simulation.time_step_s : options.release_lag_s;
   const JointTrajectory throw_traj(robot, throw_plan.joint_names, throw_plan.knots);
   const double t_release_rel = throw_plan.duration_s;
   const double t_command_rel = std::max(0.0, t_release_rel - lag_s);
   bool command_added = false;
   auto add_release_command = [&] {
     const JointSample s = throw_traj.Sample(t_command_rel);
-    TrajectoryKnot& k = b.Add(plan.throw_start_time_s + t_command_rel, s.q, s.qd, s.qdd, "release");
+    TrajectoryKnot& k = b.Add(plan.throw_start_time_s + t_command_rel, s.q, s.qd, s.qdd, PlanPhaseName(PlanPhase::kRelease));
     k.gripper_width_m = grasp.open_width_m;
     command_added = true;
   };
@@ -551,17 +536,18 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
     if (!command_added && t_rel > t_command_rel + 1e-12 && i > 0) {
       plan.segments.back().end_time_s = plan.throw_start_time_s + t_command_rel;
       add_release_command();
-      segment("release");
+      segment(PlanPhase::kRelease);
     }
     k.t_s = plan.throw_start_time_s + t_rel;
-    k.phase = i == 0 ? "throw" : (i + 1 == throw_plan.knots.size() ? "follow-through" : "");
+    k.phase = i == 0 ? PlanPhaseName(PlanPhase::kThrow)
+                     : (i + 1 == throw_plan.knots.size() ? PlanPhaseName(PlanPhase::kFollowThrough) : "");
     k.gripper_width_m = std::numeric_limits<double>::quiet_NaN();
     if (i + 1 == throw_plan.knots.size() && !command_added) {  // command at the release instant itself
-      k.phase = "release";
+      k.phase = PlanPhaseName(PlanPhase::kRelease);
       k.gripper_width_m = grasp.open_width_m;
       b.knots().push_back(k);
       plan.segments.back().end_time_s = k.t_s;
-      segment("release");
+      segment(PlanPhase::kRelease);
       command_added = true;
       continue;
     }
@@ -572,7 +558,7 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
   close_segment();
 
   // follow-through: first the hand drops away from the ring, then every joint stops.
-  segment("follow-through");
+  segment(PlanPhase::kFollowThrough);
   // The drop-away's back-off that keeps the fingers furthest from the flying ring.
   // Among those that keep the arm clear of the scene (fingers fully open: the widest they get).
   {
@@ -586,7 +572,7 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
       KnotBuilder trial = b;
       FollowThrough(robot, scene, grasp, throw_plan, plan.arm_q_indices, options, fall_fraction, backoff_mps2, trial);
       const double clearance_m = FollowThroughClearance(robot, scene, grasp, throw_plan, plan.joint_names,
-                                                        plan.arm_q_indices, trial.knots(), plan.release_time_s, options);
+                                                        plan.arm_q_indices, trial.knots(), plan.release_time_s);
       tried.push_back({std::move(trial), fall_fraction, backoff_mps2, clearance_m});
     }
     // Largest ring clearance first (ties within 1 nm: the earlier).
@@ -596,7 +582,7 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
       return tried[x].ring_clearance_m > tried[y].ring_clearance_m + 1e-9;
     });
     Eigen::VectorXd q_open = q_start;
-    for (int k : FingerQIndices(robot, grasp.hand_link)) {
+    for (int k : grasp.finger_q_indices) {
       q_open(k) = robot.joints()[robot.movable_joints()[k]].limits.upper;
     }
     std::optional<size_t> chosen;
@@ -611,9 +597,9 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
       MotionToCheck m;
       m.arm = &traj;
       m.q_other = q_open;
-      m.segments = {{"follow-through", tail.front().t_s, tail.back().t_s}};
+      m.segments = {{PlanPhaseName(PlanPhase::kFollowThrough), tail.front().t_s, tail.back().t_s}};
       m.X_WBase = scene.robot.X_WBase;
-      m.time_step_s = options.time_step_s;
+      m.time_step_s = scene.simulation.time_step_s;
       // With a little to spare: the whole plan's check samples the motion differently.
       m.threshold_m = options.min_clearance_m + kFollowThroughMargin_m;
       m.skip_thrown = true;
@@ -624,8 +610,19 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
       }
       if (!nearest_scene.found()) nearest_scene = r.first_violation;
     }
+    if (!chosen && !nearest_scene.found()) {
+      // Every drop-away tried brings the hand onto the flying object: no scene pair to name.
+      double best_m = -std::numeric_limits<double>::infinity();
+      for (const auto& t : tried) best_m = std::max(best_m, t.ring_clearance_m);
+      throw PlanError(PlanFailure::kClearance, "no follow-through keeps the hand off the flying " +
+                                                   std::string(ThrownObjectName(scene.game)) + " (" +
+                                                   std::to_string(tried.size()) + " drop-aways tried; the best " +
+                                                   (best_m < 0.0 ? "overlaps it by " + FixedText(-best_m)
+                                                                 : "comes within " + FixedText(best_m)) +
+                                                   " m)");
+    }
     if (!chosen) {
-      throw PlanError("no follow-through that keeps the hand off the flying " + std::string(ThrownObjectName(scene.game)) +
+      throw PlanError(PlanFailure::kClearance, "no follow-through that keeps the hand off the flying " + std::string(ThrownObjectName(scene.game)) +
                       " keeps the clearance: " + nearest_scene.name_a + " within " + FixedText(nearest_scene.distance_m) +
                       " m of " + nearest_scene.name_b + " at t = " + FixedText(nearest_scene.t_s) + " s (minimum clearance " +
                       ShortestText(options.min_clearance_m) + " m, with " + ShortestText(kFollowThroughMargin_m) +
@@ -641,9 +638,9 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
   plan.knots = std::move(b.knots());
 
   const JointTrajectory whole = plan.Trajectory(robot);
-  plan.limit_violation = whole.CheckLimits(robot, options.time_step_s);
+  plan.limit_violation = whole.CheckLimits(robot, scene.simulation.time_step_s);
   if (plan.limit_violation && !options.ignore_limits) {
-    throw PlanError("the plan breaks a limit: " + DescribeLimitViolation(*plan.limit_violation, robot) +
+    throw PlanError(LimitFailure(plan.limit_violation->kind), "the plan breaks a limit: " + DescribeLimitViolation(*plan.limit_violation, robot) +
                     " (plan with --ignore-limits to keep it anyway)");
   }
   {
@@ -651,13 +648,13 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
     plan.clearance = CheckMotionClearance(model, robot, TossPlanMotion(scene, robot, plan, whole, q_start, options.min_clearance_m));
     if (plan.clearance.first_violation.found()) {
       const ClearanceEvent& e = plan.clearance.first_violation;
-      throw PlanError("the plan brings " + e.name_a + " within " + FixedText(e.distance_m) + " m of " + e.name_b +
+      throw PlanError(PlanFailure::kClearance, "the plan brings " + e.name_a + " within " + FixedText(e.distance_m) + " m of " + e.name_b +
                       " at t = " + FixedText(e.t_s) + " s (" + SegmentAtText(plan, e.t_s) + "; minimum clearance " +
                       ShortestText(options.min_clearance_m) + " m)");
     }
   }
   plan.predicted = PredictLanding(throw_plan.X_WHeld_release.translation(), throw_plan.v_release_W, scene.gravity_W,
-                                  options.time_step_s, plan.p_goal_W);
+                                  scene.simulation.time_step_s, plan.p_goal_W);
   return plan;
 }
 
@@ -673,13 +670,13 @@ TossPlan PlanThrowAndAssemble(const Scene& scene, const RobotModel& robot, const
   std::optional<PlanError> first_error;
   for (GraspStyle style : styles) {
     try {
-      ThrowContext context = MakeThrowContext(scene, robot, grasp, style, options.time_step_s);
+      ThrowContext context = MakeThrowContext(scene, robot, grasp, style);
       // A throw is taken only if the whole toss around it can be assembled: within the limits,
       // clear of the scene and the robot itself.
       std::optional<TossPlan> assembled;
       AssemblyCache cache;
       const CollisionModel model(scene, robot);
-      context.candidate_filter = [&](const ThrowPlan& t) -> std::string {
+      context.candidate_filter = [&](const ThrowPlan& t) -> PlanRejection {
         // The throw's start posture first (one configuration, the ring held): most refusals.
         ConfigurationQuery held;
         held.X_WThrown = HeldPoseInHand(context, t.q_start);
@@ -688,15 +685,15 @@ TossPlan PlanThrowAndAssemble(const Scene& scene, const RobotModel& robot, const
         held.stop_below_m = options.min_clearance_m;
         const ClearanceEvent e = ConfigurationClearance(model, robot, t.q_start, scene.robot.X_WBase, held);
         if (e.found() && e.distance_m < options.min_clearance_m) {
-          return "the throw's start posture brings " + e.name_a + " within " + FixedText(e.distance_m) + " m of " +
-                 e.name_b + " (minimum clearance " + ShortestText(options.min_clearance_m) + " m)";
+          return {PlanFailure::kClearance, "the throw's start posture brings " + e.name_a + " within " + FixedText(e.distance_m) + " m of " +
+                 e.name_b + " (minimum clearance " + ShortestText(options.min_clearance_m) + " m)"};
         }
         try {
           assembled = AssembleTossPlan(scene, robot, q_start, grasp, t, options, &cache);
-          return "";
+          return {};
         } catch (const PlanError& e) {
           assembled.reset();
-          return e.what();
+          return {e.failure(), e.what()};
         }
       };
       const ThrowPlan throw_plan = PlanThrow(context, options);

@@ -183,17 +183,14 @@ std::vector<Frame> PlanFrames(const ReplayInput& in, double& release_s) {
   const RobotModel& robot = in.robot;
   const JointTrajectory trajectory = plan.Trajectory(robot);
   const ThrowPlan& t = plan.throw_plan;
-  const double h = plan.options.time_step_s;
+  const double h = plan.simulation.time_step_s;
   release_s = plan.release_time_s;
   const double flight_s = std::max(0.0, t.flight_time_s);
   const double end_s = std::max(plan.end_time_s, release_s + flight_s + 0.5);
-  std::vector<int> fingers;
-  for (int k = 0; k < robot.num_positions(); ++k) {
-    if (robot.joints()[robot.movable_joints()[k]].type == JointType::kPrismatic) fingers.push_back(k);
-  }
+  const std::vector<int>& fingers = plan.grasp.finger_q_indices;  // the scene's robot.gripper
   double close_start_s = 0.0, close_end_s = 0.0;
   for (const PlanSegment& s : plan.segments) {
-    if (s.phase == "close") {
+    if (s.phase == PlanPhase::kClose) {
       close_start_s = s.start_time_s;
       close_end_s = s.end_time_s;
     }
@@ -349,7 +346,7 @@ ReplayPage BuildReplayPage(const ReplayInput& in) {
   d += "],\"timeline\":{\"segments\":[";
   for (std::size_t i = 0; i < plan.segments.size(); ++i) {
     const PlanSegment& s = plan.segments[i];
-    d += Cat({i ? "," : "", "[", Str(s.phase), ",", Num(s.start_time_s, 6), ",", Num(s.end_time_s, 6), "]"});
+    d += Cat({i ? "," : "", "[", Str(PlanPhaseName(s.phase)), ",", Num(s.start_time_s, 6), ",", Num(s.end_time_s, 6), "]"});
   }
   d += Cat({"],\"planned_release\":", Num(plan.release_time_s, 6), ",\"release\":", Num(release_s, 6),
             ",\"end\":", Num(page.duration_s, 6), "}"});
@@ -383,7 +380,7 @@ ReplayPage BuildReplayPage(const ReplayInput& in) {
             pose_json, "],\"contacts\":{\"start\":[", cs_json, "],\"p\":[", cp_json, "],\"f\":[", cf_json, "]}}"});
 
   // The planned discrete flight, and the simulated one.
-  const double h = plan.options.time_step_s;
+  const double h = plan.simulation.time_step_s;
   std::string planned;
   const double flight_s = std::max(0.0, throw_plan.flight_time_s) * 1.15;
   for (double tau = 0.0;; tau += in.frame_period_s) {

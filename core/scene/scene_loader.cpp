@@ -27,6 +27,7 @@
 #include "core/errors.h"
 #include "core/text/file_read.h"
 #include "core/math/pose.h"
+#include "core/scene/robot_roles.h"
 
 namespace ringtoss {
 
@@ -61,10 +62,12 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 // Known keys of each map, in the order the docs list them.
 const std::vector<std::string> kTopKeys = {"robot",  "ring",    "platform", "peg",
-                                           "ground", "gravity", "time_step", "game", "planning"};
+                                           "ground", "gravity", "time_step", "game", "planning", "air"};
 const std::vector<std::string> kRobotKeys = {"urdf",          "base", "initial_positions", "initial_positions_deg",
                                              "acceleration_limits", "gripper_force_limit", "tool_frame",
-                                             "allowed_collisions"};
+                                             "allowed_collisions", "arm", "gripper", "throw_joints", "elbow_joint"};
+const std::vector<std::string> kArmKeys = {"base_link", "tip_link"};
+const std::vector<std::string> kGripperKeys = {"finger_joints", "pad_links"};
 const std::vector<std::string> kRingKeys = {"major_radius",     "minor_radius", "mass", "friction", "spinning_friction",
                                             "rolling_friction", "profile",      "pose"};
 const std::vector<std::string> kPlatformKeys = {"size", "friction", "pose"};
@@ -72,6 +75,9 @@ const std::vector<std::string> kPegKeys = {"radius", "length", "mass", "friction
 const std::vector<std::string> kGroundKeys = {"enabled", "height", "friction"};
 const std::vector<std::string> kPlanningKeys = {"min_clearance"};
 const std::vector<std::string> kPoseKeys = {"xyz", "rpy", "rpy_deg"};
+const std::vector<std::string> kAirKeys = {"enabled", "density", "viscosity", "model", "coefficients"};
+const std::vector<std::string> kAirCoefficientKeys = {"blunt_drag", "slender_drag", "angular_drag", "kutta_lift",
+                                                      "magnus_lift"};
 
 std::string Join(const std::vector<std::string>& items) {
   std::string out;
@@ -344,7 +350,54 @@ class SceneParser {
     std::vector<JointValue> acceleration_limits;
     std::optional<Entry> tool_frame;
     std::optional<Entry> allowed_collisions;
+    // The role keys as given (robot_roles.h), by their key under robot: "arm.base_link", ...
+    std::map<std::string, Entry> roles;
   };
+
+  // A list of names, each item at its own line.
+  std::vector<std::string> NameList(const Entry& entry) const {
+    if (!entry.value.IsSequence()) Fail(entry.line, entry.path + " must be a list of names, got " + Describe(entry.value));
+    if (entry.value.size() == 0) Fail(entry.line, entry.path + " must list at least one name");
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < entry.value.size(); ++i) {
+      const YAML::Node item = entry.value[i];
+      names.push_back(String(Entry{entry.path + "[" + std::to_string(i) + "]", LineOf(item, entry.line), item}));
+    }
+    return names;
+  }
+
+  void ParseRoles(const Map& robot, RobotInput& input, RobotRoles& roles) const {
+    auto keep = [&](const Entry& e) { input.roles.emplace(e.path.substr(std::string("robot.").size()), e); };
+    if (auto arm = robot.Find("arm")) {
+      keep(*arm);
+      const Map m(*this, *arm, kArmKeys);
+      const Entry base = m.Require("base_link");
+      const Entry tip = m.Require("tip_link");
+      roles.arm_base_link = String(base);
+      roles.arm_tip_link = String(tip);
+      keep(base);
+      keep(tip);
+    }
+    if (auto gripper = robot.Find("gripper")) {
+      keep(*gripper);
+      const Map m(*this, *gripper, kGripperKeys);
+      const Entry fingers = m.Require("finger_joints");
+      roles.finger_joints = NameList(fingers);
+      keep(fingers);
+      if (auto pads = m.Find("pad_links")) {
+        roles.pad_links = NameList(*pads);
+        keep(*pads);
+      }
+    }
+    if (auto throws = robot.Find("throw_joints")) {
+      roles.throw_joints = NameList(*throws);
+      keep(*throws);
+    }
+    if (auto elbow = robot.Find("elbow_joint")) {
+      roles.elbow_joint = String(*elbow);
+      keep(*elbow);
+    }
+  }
 
   std::vector<JointValue> JointMap(const Entry& entry) const {
     const Map map(*this, entry, {});
@@ -396,6 +449,7 @@ class SceneParser {
         scene.robot.allowed_collisions.push_back({pair[0].Scalar(), pair[1].Scalar()});
       }
     }
+    ParseRoles(robot, input, scene.robot.roles);
     return input;
   }
 
@@ -496,6 +550,43 @@ class SceneParser {
     }
   }
 
+  // An `air:` section turns the air on (unless enabled: false); the checks are AirSettings' own,
+  // reported at the offending key's line. Returns the section's line (0 without one).
+  int ParseAir(const Map& map, AirSettings& air) const {
+    const auto entry = map.Find("air");
+    if (!entry) return 0;
+    const Map m(*this, *entry, kAirKeys);
+    std::unordered_map<std::string, int> lines;
+    const auto read = [&](const Entry& e, double& value) {
+      value = Number(e);
+      lines[e.path] = e.line;
+    };
+    air.enabled = true;
+    if (auto e = m.Find("enabled")) air.enabled = Bool(*e);
+    if (auto e = m.Find("density")) read(*e, air.density_kg_m3);
+    if (auto e = m.Find("viscosity")) read(*e, air.viscosity_Pa_s);
+    if (auto e = m.Find("model")) {
+      if (!e->value.IsScalar() || e->value.Scalar() != AirModelName(AirModel::kEllipsoid)) {
+        Fail(e->line, e->path + " must be ellipsoid, got " + Describe(e->value));
+      }
+      air.model = AirModel::kEllipsoid;
+    }
+    if (auto e = m.Find("coefficients")) {
+      const Map k(*this, *e, kAirCoefficientKeys);
+      EllipsoidFluidCoefficients& c = air.coefficients;
+      if (auto f = k.Find("blunt_drag")) read(*f, c.blunt_drag);
+      if (auto f = k.Find("slender_drag")) read(*f, c.slender_drag);
+      if (auto f = k.Find("angular_drag")) read(*f, c.angular_drag);
+      if (auto f = k.Find("kutta_lift")) read(*f, c.kutta_lift);
+      if (auto f = k.Find("magnus_lift")) read(*f, c.magnus_lift);
+    }
+    if (auto issue = FindAirSettingsIssue(air)) {
+      const auto line = lines.find(issue->key);
+      Fail(line == lines.end() ? entry->line : line->second, issue->message);
+    }
+    return entry->line;
+  }
+
   // --- Robot -----------------------------------------------------------------------------------
   // Joints the scene gives no start position start at 0, and followers at their leader's image:
   // each must lie inside its limits, or the start pose is missing a joint.
@@ -546,6 +637,28 @@ class SceneParser {
            start + " puts joint " + joint.name + " (<mimic>: " + Num(joint.mimic->multiplier) + " * " + leader.name +
                " + " + Num(joint.mimic->offset) + ") at " + Num(q, NumFormat::kFixed) + " " + unit_of(joint) +
                ", outside its limits " + limits_text(joint));
+    }
+  }
+
+  // The role keys given are checked, and the missing ones inferred (robot_roles.h). A scene with
+  // none of them may name a robot without a gripper (for fk and ik): its roles then stay unset,
+  // and planning says what is missing.
+  void CheckRoles(const RobotInput& input, Scene& scene, const RobotModel& robot) const {
+    try {
+      ResolveRobotRoles(robot, scene.robot.roles);
+      scene.robot.roles = CompleteRobotRoles(robot, scene.robot.roles);
+    } catch (const RoleError& e) {
+      if (input.roles.empty()) return;
+      const auto given = input.roles.find(e.key());
+      if (given == input.roles.end()) {
+        // An inferred role that does not fit: reported at robot's urdf line.
+        Fail(input.urdf.line, e.message());
+      }
+      const Entry& entry = given->second;
+      const int line = e.item() >= 0 && entry.value.IsSequence() && e.item() < static_cast<int>(entry.value.size())
+                           ? LineOf(entry.value[static_cast<std::size_t>(e.item())], entry.line)
+                           : entry.line;
+      Fail(line, e.message());
     }
   }
 
@@ -638,6 +751,7 @@ class SceneParser {
              input.allowed_collisions->path + "[" + std::to_string(i) + "] pairs '" + a + "' with itself");
       }
     }
+    CheckRoles(input, scene, robot);
     if (input.tool_frame && !robot.FindLink(scene.robot.tool_frame)) {
       std::vector<std::string> links;
       for (const Link& link : robot.links()) links.push_back(link.name);
@@ -718,17 +832,38 @@ LoadedScene SceneParser::Parse(std::string_view text) {
   ParsePlanning(top, scene);
   if (auto e = top.Find("gravity")) scene.gravity_W = Vector3(*e);
   if (auto e = top.Find("time_step")) {
-    scene.time_step_s = Number(*e);
-    if (!TimeStepInRange(scene.time_step_s)) {
+    scene.simulation.time_step_s = Number(*e);
+    if (!TimeStepInRange(scene.simulation.time_step_s)) {
       Fail(e->line, e->path + " must be >= " + Num(kMinTimeStep_s) + " and <= " + Num(kMaxTimeStep_s) + " s, got " +
                         e->value.Scalar());
     }
   }
+  const int air_line = ParseAir(top, scene.air);
   RobotModel robot = LoadRobot(robot_input, scene);
-  return LoadedScene{std::move(scene), std::move(robot)};
+  LoadedScene loaded{std::move(scene), std::move(robot), {}};
+  if (auto warning = BuoyancyWarning(loaded.scene)) {
+    loaded.warnings.push_back(source_ + ":" + std::to_string(air_line) + ": warning: " + *warning);
+  }
+  return loaded;
 }
 
 }  // namespace
+
+std::optional<std::string> BuoyancyWarning(const Scene& scene) {
+  if (!scene.air.enabled) return std::nullopt;
+  const double pi = std::numbers::pi;
+  const bool peg = scene.game == Game::kPegIntoRing;
+  const double volume_m3 = peg ? pi * scene.peg.radius_m * scene.peg.radius_m * scene.peg.length_m
+                               : 2.0 * pi * pi * scene.ring.major_radius_m * scene.ring.minor_radius_m *
+                                     scene.ring.minor_radius_m;
+  const double mass_kg = peg ? scene.peg.mass_kg : scene.ring.mass_kg;
+  const double air_kg = scene.air.density_kg_m3 * volume_m3;
+  if (!(mass_kg < air_kg)) return std::nullopt;
+  return std::string("air is on and the thrown ") + (peg ? "peg" : "ring") + " (" + Num(mass_kg) +
+         " kg) is lighter than the air it displaces (" + Num(air_kg, NumFormat::kGeneral, 3) + " kg in " +
+         Num(volume_m3, NumFormat::kGeneral, 3) + " m^3" + (peg ? "" : ", the round torus's volume") +
+         "): it would float; give it a realistic mass (scenes/ring_toss_air.yaml)";
+}
 
 LoadedScene ParseScene(std::string_view yaml_text, const std::string& source_name, const fs::path& base_dir) {
   try {
