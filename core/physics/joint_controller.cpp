@@ -182,11 +182,11 @@ const Eigen::VectorXd& JointController::Efforts(const Eigen::VectorXd& q, const 
     for (int k = 0; k < n; ++k) {
       qdd_cmd_(k) = arm_joint_[k] ? qdd_ref_(k) + kp * (q_ref_(k) - q(k)) + kd * (qd_ref_(k) - qd(k)) : 0.0;
     }
-    tau_ = dynamics_.Compute(q, qd, qdd_cmd_, gravity_W_, X_WBase_);
+    dynamics_.Compute(q, qd, qdd_cmd_, gravity_W_, X_WBase_, tau_);  // into tau_: no allocation
   } else {
     // The motors track the arm's reference; gravity and inertia of the fingers still need their
     // feed-forward below.
-    tau_ = dynamics_.Compute(q, qd, Eigen::VectorXd::Zero(n), gravity_W_, X_WBase_);
+    dynamics_.Compute(q, qd, Eigen::VectorXd::Zero(n), gravity_W_, X_WBase_, tau_);
     for (int k = 0; k < n; ++k) {
       if (arm_joint_[k]) tau_(k) = 0.0;
     }
