@@ -18,6 +18,7 @@
 #include "core/kinematics/kinematics.h"
 #include "core/physics/bullet_convert.h"
 #include "core/physics/ring_shape.h"
+#include "core/scene/robot_roles.h"
 #include "core/text/number_text.h"
 
 namespace ringtoss {
@@ -179,6 +180,18 @@ CollisionModel::CollisionModel(const Scene& scene, const RobotModel& robot) : sh
     }
   }
   rigid_group_of_link_ = rigid_group;
+  // The fingers' links, from the robot's roles; a robot with no gripper has none.
+  std::vector<bool> finger_link(links.size(), false);
+  std::optional<ResolvedRoles> roles;
+  try {
+    roles = ResolveRobotRoles(robot, scene.robot.roles);
+  } catch (const RoleError&) {
+  }
+  for (size_t l = 0; roles && l < links.size(); ++l) {
+    for (int at = static_cast<int>(l); at >= 0 && links[at].parent_joint >= 0; at = robot.joints()[links[at].parent_joint].parent_link) {
+      for (const FingerRole& f : roles->fingers) finger_link[l] = finger_link[l] || links[at].parent_joint == f.joint;
+    }
+  }
   for (size_t l = 0; l < links.size(); ++l) {
     if (links[l].collisions.empty()) continue;
     std::vector<PlacedShape> placed;
@@ -191,6 +204,7 @@ CollisionModel::CollisionModel(const Scene& scene, const RobotModel& robot) : sh
     body.link = static_cast<int>(l);
     body.world_fixed = fixed_to_world[l];
     body.rigid_group = rigid_group[l];
+    body.finger = finger_link[l];
     body_of_link_[l] = add_body(body, std::move(placed), Eigen::Isometry3d::Identity());
     robot_.push_back(*body_of_link_[l]);
   }

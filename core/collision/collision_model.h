@@ -40,6 +40,8 @@ struct CollisionBody {
   bool world_fixed = false;
   // Robot links joined by fixed joints share a rigid group (the link nearest the root); -1 else.
   int rigid_group = -1;
+  // A robot link a finger role's joint moves (robot_roles.h): the finger and what it carries.
+  bool finger = false;
   // A sphere holding every shape, in the body frame: a cheap lower bound on distances.
   Eigen::Vector3d bound_centre_B = Eigen::Vector3d::Zero();
   double bound_radius_m = 0.0;

@@ -62,11 +62,6 @@ double FingerQAt(const std::vector<std::pair<double, double>>& path, double t_s)
   return t1 > t0 ? q0 + (q1 - q0) * (t_s - t0) / (t1 - t0) : q1;
 }
 
-bool IsFinger(const RobotModel& robot, int link) {
-  const int pj = robot.links()[link].parent_joint;
-  return pj >= 0 && robot.joints()[pj].type == JointType::kPrismatic;
-}
-
 // Lower bound on a pair's distance from the bodies' bounding spheres.
 double SphereBound(const CollisionModel& model, int a, const Eigen::Isometry3d& X_WA, int b,
                    const Eigen::Isometry3d& X_WB) {
@@ -159,7 +154,7 @@ ClearanceReport CheckMotionClearance(const CollisionModel& model, const RobotMod
       if (!model.IsAllowed(rb[i], s)) pairs.push_back({rb[i], s, false, false, false});
     }
     if (!m.skip_thrown) {
-      const bool finger = IsFinger(robot, bodies[rb[i]].link);
+      const bool finger = bodies[rb[i]].finger;
       const bool palm = m.held && bodies[rb[i]].rigid_group == model.RigidGroupOfLink(m.held->hand_link);
       pairs.push_back({rb[i], thrown, true, false, finger, finger || palm});
     }
@@ -332,7 +327,7 @@ ClearanceEvent ConfigurationClearance(const CollisionModel& model, const RobotMo
       }
     }
     const bool rigid_with_hand = query.hand_link >= 0 && bodies[rb[i]].rigid_group == model.RigidGroupOfLink(query.hand_link);
-    if (query.thrown && !(query.thrown_touches_fingers && IsFinger(robot, bodies[rb[i]].link)) && !rigid_with_hand &&
+    if (query.thrown && !(query.thrown_touches_fingers && bodies[rb[i]].finger) && !rigid_with_hand &&
         check(rb[i], thrown)) {
       return best;
     }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/scene/robot_roles.h"
 #include "core/text/number_text.h"
 
 namespace ringtoss {
@@ -81,10 +82,11 @@ void CheckRange(SweepParameter p, double value, const std::string& where) {
 }
 
 // The smallest effort limit of the robot's prismatic (finger) joints; infinity without any.
-double FingerEffortLimit_N(const RobotModel& robot) {
+// The smaller of the two finger roles' effort limits (robot_roles.h).
+double FingerEffortLimit_N(const RobotModel& robot, const Scene& scene) {
   double limit = std::numeric_limits<double>::infinity();
-  for (const Joint& joint : robot.joints()) {
-    if (joint.type == JointType::kPrismatic) limit = std::min(limit, joint.limits.effort);
+  for (const FingerRole& finger : ResolveRobotRoles(robot, scene.robot.roles).fingers) {
+    limit = std::min(limit, robot.joints()[finger.joint].limits.effort);
   }
   return limit;
 }
@@ -212,7 +214,7 @@ void CheckSweepValue(SweepParameter parameter, const SweepValue& value, const Sc
   }
   CheckRange(parameter, value.number, "");
   if (parameter == SweepParameter::kGripForce) {
-    const double limit_N = FingerEffortLimit_N(robot);
+    const double limit_N = FingerEffortLimit_N(robot, scene);
     if (value.number > limit_N) {
       throw InputError("grip_force must be <= " + ShortestText(limit_N) + " N (the fingers' effort limit), got " +
                        ShortestText(value.number));

@@ -41,7 +41,12 @@ JointController::JointController(const RobotModel& model, const Eigen::Isometry3
       gripper_force_limit_N_(gripper_force_limit_N) {
   const auto n = static_cast<Eigen::Index>(model.num_positions());
   arm_joint_.assign(static_cast<std::size_t>(n), true);
-  if (gripper_) arm_joint_[gripper_->left] = arm_joint_[gripper_->right] = false;
+  if (gripper_) {
+    arm_joint_[gripper_->left] = arm_joint_[gripper_->right] = false;
+    // The world gears the fingers together: each loop moves their mean mass.
+    finger_mass_kg_ = 0.5 * (FingerMass_kg(model, model.movable_joints()[gripper_->left]) +
+                             FingerMass_kg(model, model.movable_joints()[gripper_->right]));
+  }
   q_ref_.resize(n);
   qd_ref_.resize(n);
   qdd_ref_.resize(n);
@@ -105,6 +110,10 @@ void JointController::Follow(JointTrajectory trajectory, double time_s, double h
   // Trajectory time start_time_s() is time_s.
   trajectory_start_s_ = time_s - trajectory.start_time_s();
   trajectory_ = std::move(trajectory);
+}
+
+FingerLoop JointController::finger_loop(double h) const {
+  return {gains_.finger_stiffness_N_per_m, gains_.finger_damping_Ns_per_m, finger_mass_kg_, h};
 }
 
 bool JointController::following(double time_s) const {
@@ -206,9 +215,9 @@ const Eigen::VectorXd& JointController::Efforts(const Eigen::VectorXd& q, const 
     const double max_close = gains_.gripper_speed_mps * h;
     const double max_open = gains_.gripper_open_speed_mps * h;
     finger_reference_q_ += std::clamp(q_cmd - finger_reference_q_, -max_close, max_open);
+    const FingerLoop loop = finger_loop(h);
     for (const int k : {gripper_->left, gripper_->right}) {
-      const double force = tau_(k) + gains_.finger_stiffness_N_per_m * (finger_reference_q_ - q(k)) -
-                           gains_.finger_damping_Ns_per_m * qd(k);
+      const double force = tau_(k) + FingerLoopForce(loop, finger_reference_q_, q(k), qd(k));
       tau_(k) = std::clamp(force, -gripper_force_limit_N_, gripper_force_limit_N_);
     }
   }

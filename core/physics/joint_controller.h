@@ -12,6 +12,7 @@
 
 #include "core/dynamics/inverse_dynamics.h"
 #include "core/model/robot_model.h"
+#include "core/physics/finger_loop.h"
 #include "core/physics/gripper_joints.h"
 #include "core/trajectory/joint_trajectory.h"
 
@@ -66,6 +67,8 @@ class JointController {
 
   const std::optional<GripperJoints>& gripper() const { return gripper_; }
   double gripper_force_limit_N() const { return gripper_force_limit_N_; }
+  // Each finger's position loop at time step h (finger_loop.h).
+  FingerLoop finger_loop(double h) const;
   double gripper_command_width_m() const { return gripper_command_width_m_; }
   void SetGripperForceLimit(double force_N);  // throws InputError unless 0 < force <= effort limit
   void CommandGripperWidth(double width_m);    // throws InputError outside [min, max]
@@ -85,6 +88,7 @@ class JointController {
   double gripper_force_limit_N_ = 40.0;
   double gripper_command_width_m_ = 0.0;
   double finger_reference_q_ = 0.0;  // per finger, rate-limited towards the command
+  double finger_mass_kg_ = 0.0;
   Eigen::VectorXd q_ref_, qd_ref_, qdd_ref_, qdd_cmd_, tau_;
 };
 

@@ -8,6 +8,8 @@
 #include "core/grasp/pad_shape.h"
 #include "core/errors.h"
 #include "core/kinematics/kinematics.h"
+#include "core/physics/finger_loop.h"
+#include "core/physics/physics_world.h"
 #include "core/physics/ring_shape.h"
 #include "core/planning/plan_clearance.h"
 #include "core/planning/transit_planner.h"
@@ -27,11 +29,14 @@ constexpr double kDropAwayAccelerationFraction = 0.9;
 constexpr double kDropAwayRamp_s = 0.02;  // from zero to full acceleration
 constexpr double kStopTimeConstant_s = 0.1;
 constexpr double kSpeedBound_s = 0.05;
-// The clearance check covers the first part of the flight, while the hand is near the ring, with
-// the fingers opening at the world's speed (SimulationSettings::gripper_open_speed_mps).
+// The clearance check covers the first part of the flight, while the hand is near the ring.
 constexpr double kClearanceWindow_s = 0.3;
-// From when the opening pads have left the tube (8 mm at 0.42 m/s): before, they touch it by design.
-constexpr double kClearanceStart_s = 0.02;
+// The pads are on the tube (by design) until they have opened this far from it.
+constexpr double kPadsLeftTube_m = 1e-3;
+// The flight must keep this far from the hand and fingers: the real release is not exactly the
+// planned one (the grasp's slip; the pads let go a step late, the ring then 10 µm lower and
+// falling at g h).
+constexpr double kRingClearanceFloor_m = 1e-3;
 constexpr double kMaxStop_s = 5.0;
 constexpr double kFollowThroughMargin_m = 5e-4;
 
@@ -266,14 +271,34 @@ std::vector<TrajectoryKnot> KnotsFrom(const std::vector<TrajectoryKnot>& knots, 
   return tail;
 }
 
+}  // namespace
+
+std::vector<double> PlannedFingerOpening(const RobotModel& robot, const Scene& scene, const GraspPlan& grasp, int steps) {
+  const ResolvedRoles roles = ResolveRobotRoles(robot, scene.robot.roles);
+  const PhysicsSettings world;  // the world's finger loop gains (the planner builds worlds with these)
+  FingerLoop loop;
+  loop.stiffness_N_per_m = world.finger_stiffness_N_per_m;
+  loop.damping_Ns_per_m = world.finger_damping_Ns_per_m;
+  loop.mass_kg = 0.5 * (FingerMass_kg(robot, roles.fingers[0].joint) + FingerMass_kg(robot, roles.fingers[1].joint));
+  loop.time_step_s = scene.simulation.time_step_s;
+  // Finger q with the pads on the tube, and commanded open: the gap is 2 q + (closed gap).
+  const double q_on_tube = 0.5 * (grasp.held_width_m - grasp.closed_width_m);
+  const double q_open = 0.5 * (grasp.open_width_m - grasp.closed_width_m);
+  return FingerOpening(loop, q_on_tube, q_open, scene.simulation.gripper_open_speed_mps, scene.robot.gripper_force_limit_N,
+                       steps);
+}
+
 // The smallest distance between the flying body (the release state's discrete flight, spinning
 // as released) and the hand and fingers (their shapes, sampled on their surfaces: pad_shape.h),
-// from kClearanceStart_s to kClearanceWindow_s after the release, with the fingers opening at the world's open speed
-// from the tube. The follow-through's knots are `knots` (absolute times; the release at t_release).
+// from the release on for kClearanceWindow_s, the fingers opening as the world's finger loop
+// opens them (finger_loop.h: from the tube, lagging their reference by about c/k). The pads,
+// which touch the tube by design, are left out only until they have opened kPadsLeftTube_m.
+// The follow-through's knots are `knots` (absolute times; the release at t_release, the open
+// command at t_command).
 double FollowThroughClearance(const RobotModel& robot, const Scene& scene, const GraspPlan& grasp,
                               const ThrowPlan& throw_plan, const std::vector<std::string>& joint_names,
                               const std::vector<int>& arm, const std::vector<TrajectoryKnot>& knots,
-                              double t_release_s) {
+                              double t_release_s, double t_command_s) {
   const std::vector<TrajectoryKnot> tail = KnotsFrom(knots, t_release_s);
   if (tail.size() < 2) return std::numeric_limits<double>::infinity();
   const JointTrajectory traj(robot, joint_names, tail);
@@ -286,36 +311,48 @@ double FollowThroughClearance(const RobotModel& robot, const Scene& scene, const
     }
   }
   const std::vector<int>& finger_q = grasp.finger_q_indices;
-  std::vector<std::pair<int, Eigen::Vector3d>> points_L;  // (link, point in the link frame)
+  struct Point {
+    int link;
+    Eigen::Vector3d p_L;
+    bool pad;
+  };
+  std::vector<Point> points;
   for (int link : links) {
+    const bool pad = link == roles.fingers[0].pad_link || link == roles.fingers[1].pad_link;
     for (const CollisionShape& shape : robot.links()[link].collisions) {
-      for (const Eigen::Vector3d& p_S : ShapeSamplePoints(shape)) points_L.push_back({link, shape.X_LS * p_S});
+      for (const Eigen::Vector3d& p_S : ShapeSamplePoints(shape)) points.push_back({link, shape.X_LS * p_S, pad});
     }
   }
-  const JointLimits& finger_limits = robot.joints()[robot.movable_joints()[finger_q.front()]].limits;
-  // Finger q with the pads on the tube: the gap is 2 q + (closed gap).
-  const double q_on_tube = 0.5 * (grasp.held_width_m - grasp.closed_width_m);
+  const double h = scene.simulation.time_step_s;
+  const int steps = static_cast<int>(std::round(kClearanceWindow_s / h));
+  const int command_steps = std::max(0, static_cast<int>(std::round((t_release_s - t_command_s) / h)));
+  const std::vector<double> q_finger = PlannedFingerOpening(robot, scene, grasp, steps + command_steps);
+  const double q_on_tube = q_finger.front();
   Eigen::VectorXd q = throw_plan.q_release;
   double clearance_m = std::numeric_limits<double>::infinity();
   const Eigen::Vector3d p0 = throw_plan.X_WHeld_release.translation();
-  for (double t = kClearanceStart_s; t <= kClearanceWindow_s + 1e-12; t += scene.simulation.time_step_s) {
+  for (int step = 0; step <= steps; ++step) {
+    const double t = step * h;
     const JointSample s = traj.Sample(std::min(t_release_s + t, traj.end_time_s()));
     for (size_t i = 0; i < arm.size(); ++i) q(arm[i]) = s.q(i);
-    const double q_finger = std::min(finger_limits.upper, q_on_tube + scene.simulation.gripper_open_speed_mps * t);
-    for (int k : finger_q) q(k) = q_finger;
+    const double q_now = q_finger[static_cast<size_t>(step + command_steps)];
+    for (int k : finger_q) q(k) = q_now;
+    const bool pads_on_tube = q_now - q_on_tube < kPadsLeftTube_m;
     const std::vector<Eigen::Isometry3d> X_WL = ComputeLinkPoses(robot, q, scene.robot.X_WBase);
-    const int step = static_cast<int>(std::round(t / scene.simulation.time_step_s));
     Eigen::Isometry3d X_WRing = throw_plan.X_WHeld_release;
-    X_WRing.translation() = DiscreteFlightPosition(p0, throw_plan.v_release_W, scene.gravity_W, scene.simulation.time_step_s, step);
+    X_WRing.translation() = DiscreteFlightPosition(p0, throw_plan.v_release_W, scene.gravity_W, h, step);
     const double w = throw_plan.w_release_W.norm();
     if (w > 0) X_WRing.linear() = Eigen::AngleAxisd(w * t, throw_plan.w_release_W / w).toRotationMatrix() * X_WRing.linear();
     const Eigen::Isometry3d X_RingW = X_WRing.inverse();
-    for (const auto& [link, p_L] : points_L) {
-      clearance_m = std::min(clearance_m, HeldBodyDistance(scene, X_RingW * (X_WL[link] * p_L)));
+    for (const Point& p : points) {
+      if (p.pad && pads_on_tube) continue;
+      clearance_m = std::min(clearance_m, HeldBodyDistance(scene, X_RingW * (X_WL[p.link] * p.p_L)));
     }
   }
   return clearance_m;
 }
+
+namespace {
 
 void CheckMinClearance(double min_clearance_m) {
   if (!(min_clearance_m >= 0.0 && min_clearance_m <= 1.0)) {
@@ -572,7 +609,8 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
       KnotBuilder trial = b;
       FollowThrough(robot, scene, grasp, throw_plan, plan.arm_q_indices, options, fall_fraction, backoff_mps2, trial);
       const double clearance_m = FollowThroughClearance(robot, scene, grasp, throw_plan, plan.joint_names,
-                                                        plan.arm_q_indices, trial.knots(), plan.release_time_s);
+                                                        plan.arm_q_indices, trial.knots(), plan.release_time_s,
+                                                        plan.release_command_time_s);
       tried.push_back({std::move(trial), fall_fraction, backoff_mps2, clearance_m});
     }
     // Largest ring clearance first (ties within 1 nm: the earlier).
@@ -588,7 +626,7 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
     std::optional<size_t> chosen;
     ClearanceEvent nearest_scene;  // of the options tried, for the refusal
     // The hand must stay off the flying ring (the flight check), then clear of the scene.
-    const double ring_floor_m = 0.0;
+    const double ring_floor_m = kRingClearanceFloor_m;
     for (size_t i : order) {
       if (tried[i].ring_clearance_m < ring_floor_m) break;
       const std::vector<TrajectoryKnot> tail = KnotsFrom(tried[i].knots.knots(), plan.release_time_s);

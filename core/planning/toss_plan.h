@@ -136,6 +136,20 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
                           const GraspPlan& grasp, const ThrowPlan& throw_plan, const TossPlanOptions& options,
                           AssemblyCache* cache = nullptr);
 
+// The finger q the planner expects at each time step after the open command (entry 0: on the
+// tube, when it is given): the world's finger loop (finger_loop.h) with the world's default gains,
+// the fingers' mass, the scene's time step, open speed and force limit.
+std::vector<double> PlannedFingerOpening(const RobotModel& robot, const Scene& scene, const GraspPlan& grasp, int steps);
+
+// The smallest distance between the hand or fingers and the flying object's predicted flight in
+// the first 0.3 s after the release at t_release_s (the fingers told to open at t_command_s, as
+// PlannedFingerOpening; the pads left out while still on the tube), with the arm on `knots` (the
+// whole plan's, absolute times). Negative: they overlap.
+double FollowThroughClearance(const RobotModel& robot, const Scene& scene, const GraspPlan& grasp,
+                              const ThrowPlan& throw_plan, const std::vector<std::string>& joint_names,
+                              const std::vector<int>& arm, const std::vector<TrajectoryKnot>& knots,
+                              double t_release_s, double t_command_s);
+
 // PlanThrow and AssembleTossPlan for the grasp, for options.grasp_style or (nullopt) for both
 // styles, keeping the larger follow-through clearance. Throws the first style's error when none
 // works.
