@@ -32,7 +32,7 @@ constexpr double kSpeedBound_s = 0.05;
 // The clearance check covers the first part of the flight, while the hand is near the ring.
 constexpr double kClearanceWindow_s = 0.3;
 // The pads are on the tube (by design) until they have opened this far from it.
-constexpr double kPadsLeftTube_m = 1e-3;
+constexpr double kPadsLeftTube_m = 2e-3;
 // The flight must keep this far from the hand and fingers: the real release is not exactly the
 // planned one (the grasp's slip; the pads let go a step late, the ring then 10 µm lower and
 // falling at g h).
@@ -295,12 +295,13 @@ std::vector<double> PlannedFingerOpening(const RobotModel& robot, const Scene& s
 // which touch the tube by design, are left out only until they have opened kPadsLeftTube_m.
 // The follow-through's knots are `knots` (absolute times; the release at t_release, the open
 // command at t_command).
-double FollowThroughClearance(const RobotModel& robot, const Scene& scene, const GraspPlan& grasp,
-                              const ThrowPlan& throw_plan, const std::vector<std::string>& joint_names,
-                              const std::vector<int>& arm, const std::vector<TrajectoryKnot>& knots,
-                              double t_release_s, double t_command_s) {
+FlightClearance FollowThroughClearance(const RobotModel& robot, const Scene& scene, const GraspPlan& grasp,
+                                       const ThrowPlan& throw_plan, const std::vector<std::string>& joint_names,
+                                       const std::vector<int>& arm, const std::vector<TrajectoryKnot>& knots,
+                                       double t_release_s, double t_command_s) {
   const std::vector<TrajectoryKnot> tail = KnotsFrom(knots, t_release_s);
-  if (tail.size() < 2) return std::numeric_limits<double>::infinity();
+  FlightClearance nearest;
+  if (tail.size() < 2) return nearest;
   const JointTrajectory traj(robot, joint_names, tail);
   // The hand link, the finger links and the pad links with every collision shape.
   const ResolvedRoles roles = ResolveRobotRoles(robot, scene.robot.roles);
@@ -329,7 +330,6 @@ double FollowThroughClearance(const RobotModel& robot, const Scene& scene, const
   const std::vector<double> q_finger = PlannedFingerOpening(robot, scene, grasp, steps + command_steps);
   const double q_on_tube = q_finger.front();
   Eigen::VectorXd q = throw_plan.q_release;
-  double clearance_m = std::numeric_limits<double>::infinity();
   const Eigen::Vector3d p0 = throw_plan.X_WHeld_release.translation();
   for (int step = 0; step <= steps; ++step) {
     const double t = step * h;
@@ -346,10 +346,11 @@ double FollowThroughClearance(const RobotModel& robot, const Scene& scene, const
     const Eigen::Isometry3d X_RingW = X_WRing.inverse();
     for (const Point& p : points) {
       if (p.pad && pads_on_tube) continue;
-      clearance_m = std::min(clearance_m, HeldBodyDistance(scene, X_RingW * (X_WL[p.link] * p.p_L)));
+      const double d_m = HeldBodyDistance(scene, X_RingW * (X_WL[p.link] * p.p_L));
+      if (d_m < nearest.distance_m) nearest = {d_m, t, p.link};
     }
   }
-  return clearance_m;
+  return nearest;
 }
 
 namespace {
@@ -602,16 +603,17 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
     struct Option {
       KnotBuilder knots;
       double fall_fraction, backoff_mps2, ring_clearance_m;
+      FlightClearance nearest;
     };
     std::vector<Option> tried;
     for (double fall_fraction : options.drop_away_fall_fractions)
     for (double backoff_mps2 : options.drop_away_backoffs_mps2) {
       KnotBuilder trial = b;
       FollowThrough(robot, scene, grasp, throw_plan, plan.arm_q_indices, options, fall_fraction, backoff_mps2, trial);
-      const double clearance_m = FollowThroughClearance(robot, scene, grasp, throw_plan, plan.joint_names,
-                                                        plan.arm_q_indices, trial.knots(), plan.release_time_s,
-                                                        plan.release_command_time_s);
-      tried.push_back({std::move(trial), fall_fraction, backoff_mps2, clearance_m});
+      const FlightClearance nearest = FollowThroughClearance(robot, scene, grasp, throw_plan, plan.joint_names,
+                                                             plan.arm_q_indices, trial.knots(), plan.release_time_s,
+                                                             plan.release_command_time_s);
+      tried.push_back({std::move(trial), fall_fraction, backoff_mps2, nearest.distance_m, nearest});
     }
     // Largest ring clearance first (ties within 1 nm: the earlier).
     std::vector<size_t> order(tried.size());
@@ -650,14 +652,15 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
     }
     if (!chosen && !nearest_scene.found()) {
       // Every drop-away tried brings the hand onto the flying object: no scene pair to name.
-      double best_m = -std::numeric_limits<double>::infinity();
-      for (const auto& t : tried) best_m = std::max(best_m, t.ring_clearance_m);
+      const FlightClearance& best = tried[order.front()].nearest;
+      const double best_m = best.distance_m;
       throw PlanError(PlanFailure::kClearance, "no follow-through keeps the hand off the flying " +
                                                    std::string(ThrownObjectName(scene.game)) + " (" +
                                                    std::to_string(tried.size()) + " drop-aways tried; the best " +
                                                    (best_m < 0.0 ? "overlaps it by " + FixedText(-best_m)
                                                                  : "comes within " + FixedText(best_m)) +
-                                                   " m)");
+                                                   " m: " + robot.links()[best.link].name + ", " + FixedText(best.t_s, 3) +
+                                                   " s after the release)");
     }
     if (!chosen) {
       throw PlanError(PlanFailure::kClearance, "no follow-through that keeps the hand off the flying " + std::string(ThrownObjectName(scene.game)) +

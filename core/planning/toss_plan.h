@@ -10,6 +10,7 @@
 // limit it breaks, unless ignore_limits (then the violation is kept in the plan).
 
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -145,10 +146,15 @@ std::vector<double> PlannedFingerOpening(const RobotModel& robot, const Scene& s
 // the first 0.3 s after the release at t_release_s (the fingers told to open at t_command_s, as
 // PlannedFingerOpening; the pads left out while still on the tube), with the arm on `knots` (the
 // whole plan's, absolute times). Negative: they overlap.
-double FollowThroughClearance(const RobotModel& robot, const Scene& scene, const GraspPlan& grasp,
-                              const ThrowPlan& throw_plan, const std::vector<std::string>& joint_names,
-                              const std::vector<int>& arm, const std::vector<TrajectoryKnot>& knots,
-                              double t_release_s, double t_command_s);
+struct FlightClearance {
+  double distance_m = std::numeric_limits<double>::infinity();
+  double t_s = 0.0;  // after the release
+  int link = -1;     // the robot link nearest the flying object
+};
+FlightClearance FollowThroughClearance(const RobotModel& robot, const Scene& scene, const GraspPlan& grasp,
+                                       const ThrowPlan& throw_plan, const std::vector<std::string>& joint_names,
+                                       const std::vector<int>& arm, const std::vector<TrajectoryKnot>& knots,
+                                       double t_release_s, double t_command_s);
 
 // PlanThrow and AssembleTossPlan for the grasp, for options.grasp_style or (nullopt) for both
 // styles, keeping the larger follow-through clearance. Throws the first style's error when none
