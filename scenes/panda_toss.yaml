@@ -13,6 +13,10 @@
 # v = sqrt(0.70² - 0.65²) / 0.303 s = 0.86 m/s, joint 1 at 1.32 rad/s: 61 % of its limit.
 # The hand's 80 mm stroke opens 10 mm either side of the 60 mm tube; the fingertip pads reach
 # 10 mm around the pinch point (20 mm long), so a pinch point beside the 0.08 m beam clears it.
+# Each finger is 15 g: the world's finger loop is taken implicit in the step (core/physics/
+# finger_loop.h; the explicit one chattered at the force limit after the release and swung back
+# onto the ring 8 ms later), so the released fingers open smoothly, trailing their reference by
+# c/k = 20 ms, and the planner checks the follow-through with that opening from the release on.
 
 robot:
   urdf: models/panda_hand.urdf

@@ -18,9 +18,11 @@
 # stroke opens 12.5 mm either side of the 60 mm tube; its pads reach 20 mm around the pinch point,
 # so a pinch point beside the 0.08 m beam clears it. The arm has 6 joints: no null space, so no
 # elbow joint is named (wrist_1_joint or wrist_2_joint named there, at the old placement, still left
-# no plan); the release posture is the one IK finds from the lift. The real grasp lands over the
-# peg, but the fingers graze the ring just after the release (the follow-through's planned clearance
-# is 0.09 mm).
+# no plan); the release posture is the one IK finds from the lift. The 20 g fingers chattered after
+# the release with the explicit finger loop; implicit (core/physics/finger_loop.h) they open
+# smoothly, trailing their reference by c/k = 20 ms. With that opening the planner finds no
+# drop-away that keeps the fingers off the flying ring (the best: gripper_finger_left 0.3 mm into it
+# 83 ms after the release; the old run touched it there, 74 ms after), so this scene plans no toss.
 
 robot:
   urdf: models/ur5e_gripper.urdf

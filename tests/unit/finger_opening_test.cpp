@@ -14,6 +14,7 @@
 #include "core/planning/toss_plan.h"
 #include "core/scene/robot_roles.h"
 #include "core/scene/scene_loader.h"
+#include "core/scene/scene_state.h"
 
 namespace ringtoss {
 namespace {
