@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/math/gauss_legendre.h"
 
 namespace ringtoss {
 namespace {
@@ -29,25 +30,13 @@ struct UnitGaussRule {
   std::array<double, kNodes> w{};
 };
 
+// The rule moved from [−1, 1] to [0, 1].
 UnitGaussRule MakeUnitGaussRule() {
+  const GaussLegendreRule<kNodes> unit = MakeGaussLegendreRule<kNodes>();
   UnitGaussRule rule;
   for (int i = 0; i < kNodes; ++i) {
-    double x = std::cos(kPi * (i + 0.75) / (kNodes + 0.5));
-    double dp = 1.0;
-    for (int iteration = 0; iteration < 100; ++iteration) {
-      double p0 = 1.0, p1 = x;
-      for (int k = 2; k <= kNodes; ++k) {
-        const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = kNodes * (x * p1 - p0) / (x * x - 1.0);
-      const double dx = p1 / dp;
-      x -= dx;
-      if (std::abs(dx) < 1e-16) break;
-    }
-    rule.x[i] = 0.5 * (x + 1.0);
-    rule.w[i] = 1.0 / ((1.0 - x * x) * dp * dp);  // half of 2 / ((1 − x²) P'²)
+    rule.x[i] = 0.5 * (unit.x[i] + 1.0);
+    rule.w[i] = 0.5 * unit.w[i];
   }
   return rule;
 }

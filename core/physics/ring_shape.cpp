@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/math/gauss_legendre.h"
 
 namespace ringtoss {
 namespace {
@@ -153,35 +154,10 @@ btTransform PieceFrame(double phi_mid_rad, double radius_m) {
 
 // Gauss-Legendre nodes and weights on [−1, 1] (Newton on P_n from the Chebyshev guesses).
 constexpr int kGaussPoints = 48;
-struct GaussRule {
-  std::array<double, kGaussPoints> x{};
-  std::array<double, kGaussPoints> w{};
-};
+using GaussRule = GaussLegendreRule<kGaussPoints>;
 
 const GaussRule& Gauss() {
-  static const GaussRule rule = [] {
-    GaussRule g;
-    const int n = kGaussPoints;
-    for (int i = 0; i < n; ++i) {
-      double x = std::cos(kPi * (i + 0.75) / (n + 0.5));
-      double dp = 0.0;
-      for (int iteration = 0; iteration < 100; ++iteration) {
-        double p0 = 1.0, p1 = x;
-        for (int k = 2; k <= n; ++k) {
-          const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        dp = n * (x * p1 - p0) / (x * x - 1.0);
-        const double dx = p1 / dp;
-        x -= dx;
-        if (std::abs(dx) < 1e-16) break;
-      }
-      g.x[i] = x;
-      g.w[i] = 2.0 / ((1.0 - x * x) * dp * dp);
-    }
-    return g;
-  }();
+  static const GaussRule rule = MakeGaussLegendreRule<kGaussPoints>();
   return rule;
 }
 
