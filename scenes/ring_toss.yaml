@@ -66,6 +66,14 @@
 #     model:                 ellipsoid (MuJoCo's, per collision piece)  default: ellipsoid
 #     coefficients:          {blunt_drag: 0.5, slender_drag: 0.25, angular_drag: 1.5,
 #                            kutta_lift: 1.0, magnus_lift: 1.0} (defaults), each 0..10
+#   objects:                 a list of extra bodies (none by default), each a map:
+#     name: (req)            one word (letters, digits, _ -), unique, not robot/ring/peg/platform/ground
+#     shape: (req)           box | cylinder | sphere; frame at its centre (a cylinder's z its axis)
+#     size:                  box (req): [x, y, z] m, each > 0 (full extents)
+#     radius, length:        cylinder (req): m, > 0; sphere: radius (req) only
+#     mass:                  kg, >= 0; 0 or absent: static, else a free solid body   default: 0
+#     friction:              >= 0                                       default: 1
+#     pose: (req)            the physics collides it, the planner keeps clear of it (where it starts)
 #
 #   A pose is {xyz: [x, y, z] (req, m), and at most one of rpy: [r, p, y] (rad) or
 #   rpy_deg: [r, p, y] (deg)}; rpy is URDF's roll-pitch-yaw about fixed x, y, z; default 0.

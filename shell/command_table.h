@@ -24,7 +24,7 @@ enum class ArgKind {
   kChoice,   // one of ArgSpec::choices
   kJoint,    // a movable joint of the robot
   kFrame,    // a link (frame) of the robot
-  kBody,     // a scene body: robot, ring, peg, platform, ground
+  kBody,     // a scene body: robot, ring, peg, platform, ground, or a scene object
   kPath,     // a file path
   kCommand,  // a command name (for help)
 };

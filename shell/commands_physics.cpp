@@ -115,10 +115,14 @@ void StateCommand(CommandContext& c) {
     out << Pad(joint.name, width) << "  " << Pad(Fixed(q(k)), 10, false) << "  " << Pad(Fixed(qd(k)), 10, false)
         << "  " << Pad(Fixed(effort(k)), 11, false) << "  " << (prismatic ? "m, m/s, N" : "rad, rad/s, N·m") << "\n";
   }
-  const RingState ring = world.ring_state();
-  out << "ring.pose: " << PoseText(ring.X_WRing) << "\n"
-      << "ring.v_mps: " << FixedList(ring.v_WRing) << "\n"
-      << "ring.w_radps: " << FixedList(ring.w_WRing) << "\n";
+  // The ring, then every other free body (the thrown peg, the scene's free objects).
+  for (const SceneBody& body : world.bodies()) {
+    if (body != SceneBody::kRing && !world.is_free(body)) continue;
+    const BodyState state = world.body_state(body);
+    out << body.name() << ".pose: " << PoseText(state.X_WB) << "\n"
+        << body.name() << ".v_mps: " << FixedList(state.v_WB) << "\n"
+        << body.name() << ".w_radps: " << FixedList(state.w_WB) << "\n";
+  }
   if (world.has_gripper()) {
     out << "gripper.width_m: " << Fixed(world.gripper_width_m()) << " (command " << Fixed(world.gripper_command_width_m())
         << ")\n"
@@ -132,7 +136,7 @@ std::string BodyLabel(const std::string& body, const std::string& link) { return
 void ContactsCommand(CommandContext& c) {
   PhysicsWorld& world = c.session.RequireWorld();
   std::optional<SceneBody> filter;
-  if (c.args.has("BODY")) filter = ParseSceneBody(c.args.word("BODY"));
+  if (c.args.has("BODY")) filter = world.FindBody(c.args.word("BODY"));
   const auto contacts = world.Contacts(filter);
   std::ostream& out = c.session.out;
   out << "contacts: " << contacts.size() << " at t_s " << Fixed(world.time_s())
@@ -184,14 +188,14 @@ void ContactsCommand(CommandContext& c) {
 
 void SetRingVelocity(CommandContext& c) {
   PhysicsWorld& world = c.session.RequireWorld();
-  RingState state = world.ring_state();
-  state.v_WRing = LinearVelocityFromArgs(c.args);
-  state.w_WRing = AngularVelocityFromArgs(c.args);
-  world.SetRingState(state);
+  BodyState state = world.body_state(SceneBody::kRing);
+  state.v_WB = LinearVelocityFromArgs(c.args);
+  state.w_WB = AngularVelocityFromArgs(c.args);
+  world.SetBodyState(SceneBody::kRing, state);
 }
 
 void SetFriction(CommandContext& c) {
-  const SceneBody body = ParseSceneBody(c.args.word("BODY"));
+  const SceneBody body = c.session.RequireWorld().FindBody(c.args.word("BODY"));
   Session::FrictionOverride value{c.args.number("MU"), std::nullopt, std::nullopt};
   const auto& extra = c.args.words("OPTIONS");
   if (extra.size() % 2 != 0) throw InputError("expected keyword-value pairs after MU: spinning S, rolling R");
@@ -286,24 +290,24 @@ std::string CrossingText(const std::optional<HeightCrossing>& crossing) {
 void LaunchCommand(CommandContext& c) {
   PhysicsWorld& world = c.session.RequireWorld();
   const Scene& scene = c.session.RequireScene().scene();
-  RingState start;
-  start.X_WRing = world.ring_state().X_WRing;
-  start.X_WRing.translation() = Eigen::Vector3d(c.args.number("X"), c.args.number("Y"), c.args.number("Z"));
-  start.v_WRing = LinearVelocityFromArgs(c.args);
-  start.w_WRing = AngularVelocityFromArgs(c.args);
+  BodyState start;
+  start.X_WB = world.body_state(SceneBody::kRing).X_WB;
+  start.X_WB.translation() = Eigen::Vector3d(c.args.number("X"), c.args.number("Y"), c.args.number("Z"));
+  start.v_WB = LinearVelocityFromArgs(c.args);
+  start.w_WB = AngularVelocityFromArgs(c.args);
   const double timeout_s = c.args.has("--timeout") ? c.args.number("--timeout") : kDefaultRunTimeout_s;
   const LaunchReport report = LaunchRing(world, scene, start, timeout_s);
   std::ostream& out = c.session.out;
-  out << "launch.p0_m: " << FixedList(Eigen::Vector3d(start.X_WRing.translation())) << "\n"
-      << "launch.v0_mps: " << FixedList(start.v_WRing) << "\n"
-      << "launch.w0_radps: " << FixedList(start.w_WRing) << "\n"
+  out << "launch.p0_m: " << FixedList(Eigen::Vector3d(start.X_WB.translation())) << "\n"
+      << "launch.v0_mps: " << FixedList(start.v_WB) << "\n"
+      << "launch.w0_radps: " << FixedList(start.w_WB) << "\n"
       << "peg_top_m: " << FixedList(PegTopCentre(scene.peg)) << "\n"
       << "predicted_crossing: " << CrossingText(report.predicted_crossing) << "\n"
       << "crossing: " << CrossingText(report.crossing) << "\n"
       << "predicted_landing_error_m: " << FixedOrNone(report.predicted_landing_error_m) << "\n"
       << "landing_error_m: " << FixedOrNone(report.landing_error_m) << "\n"
       << "rest: " << (report.rested ? "yes" : "no (timeout)") << " at t_s " << Fixed(report.end_time_s) << "\n"
-      << "final.pose: " << PoseText(report.final_state.X_WRing) << "\n"
+      << "final.pose: " << PoseText(report.final_state.X_WB) << "\n"
       << "over_peg: " << (report.over_peg.over_peg ? "yes" : "no") << " (" << report.over_peg.reason << ")\n";
 }
 
@@ -354,8 +358,9 @@ void RegisterPhysicsCommands(CommandTable& table) {
              .summary = "simulation time, joint states and efforts, ring pose and velocity, gripper",
              .help = "Per joint: position, velocity and the effort the controller applied in the last step.\n"
                      "Ring: pose (centre, z along its axis), linear velocity of the centre (m/s), angular\n"
-                     "velocity (rad/s), world frame. Gripper: pad gap and its command (m), squeeze force of\n"
-                     "each finger (N) and its limit.",
+                     "velocity (rad/s), world frame; then each other free body by name (the thrown peg, the\n"
+                     "scene's free objects; pose of its centre). Gripper: pad gap and its command (m),\n"
+                     "squeeze force of each finger (N) and its limit.",
              .handler = StateCommand});
   table.Add({.name = "contacts",
              .args = {{.name = "BODY", .kind = ArgKind::kBody, .optional = true}},
@@ -363,10 +368,10 @@ void RegisterPhysicsCommands(CommandTable& table) {
              .help = "Each contact: the two bodies (robot contacts name the link), the world point (m), the\n"
                      "unit normal from b to a, the signed distance (m, negative = penetration), the normal\n"
                      "force and the friction force magnitude (N: the solver's impulses divided by the time\n"
-                     "step). BODY: robot, ring, peg, platform or ground. Friction stays within mu times the\n"
-                     "normal force (the Coulomb cone) except at contacts the direct solver solves ('set solver\n"
-                     "direct'), which bound each of two friction directions alone: a last line names those\n"
-                     "beyond the cone, if any.",
+                     "step). BODY: robot, ring, peg, platform, ground or one of the scene's objects. Friction\n"
+                     "stays within mu times the normal force (the Coulomb cone) except at contacts the direct\n"
+                     "solver solves ('set solver direct'), which bound each of two friction directions alone:\n"
+                     "a last line names those beyond the cone, if any.",
              .handler = ContactsCommand});
   table.Add({.name = "set ring velocity",
              .args = TwistArgSpecs(),
@@ -378,7 +383,8 @@ void RegisterPhysicsCommands(CommandTable& table) {
                       {.name = "MU", .kind = ArgKind::kNumber},
                       {.name = "OPTIONS", .optional = true, .repeated = true}},
              .summary = "set a body's sliding friction, and optionally spinning and rolling friction",
-             .help = "MU: the sliding friction coefficient; spinning S and rolling R are lengths in m\n"
+             .help = "BODY: robot, ring, peg, platform, ground or one of the scene's objects.\n"
+                     "MU: the sliding friction coefficient; spinning S and rolling R are lengths in m\n"
                      "(Bullet's torsional and rolling friction). Bullet multiplies the coefficients of the\n"
                      "two bodies in contact. Kept across 'reset'; a new 'load' clears it.",
              .handler = SetFriction,

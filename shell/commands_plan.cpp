@@ -295,10 +295,10 @@ void ExportFlightCommand(CommandContext& c) {
 void LaunchPlannedCommand(CommandContext& c) {
   const TossPlan& plan = RequireCurrentPlan(c.session);
   c.session.ResetWorld();
-  RingState start;
-  start.X_WRing = plan.throw_plan.X_WHeld_release;
-  start.v_WRing = plan.throw_plan.v_release_W;
-  start.w_WRing = plan.throw_plan.w_release_W;
+  BodyState start;
+  start.X_WB = plan.throw_plan.X_WHeld_release;
+  start.v_WB = plan.throw_plan.v_release_W;
+  start.w_WB = plan.throw_plan.w_release_W;
   const Scene& scene = c.session.scene->scene();
   const double timeout_s = c.args.has("--timeout") ? c.args.number("--timeout") : 10.0;
   const LaunchReport r = LaunchRing(*c.session.world, scene, start, timeout_s);
@@ -306,16 +306,16 @@ void LaunchPlannedCommand(CommandContext& c) {
   auto crossing = [](const std::optional<HeightCrossing>& x) {
     return x ? "t_s " + Fixed(x->t_s) + " p_m " + FixedList(x->p_W) : std::string("none");
   };
-  out << "launch.pose: " << PoseText(start.X_WRing) << "\n"
-      << "launch.v0_mps: " << FixedList(start.v_WRing) << "\n"
-      << "launch.w0_radps: " << FixedList(start.w_WRing) << "\n"
+  out << "launch.pose: " << PoseText(start.X_WB) << "\n"
+      << "launch.v0_mps: " << FixedList(start.v_WB) << "\n"
+      << "launch.w0_radps: " << FixedList(start.w_WB) << "\n"
       << "predicted_crossing: " << crossing(r.predicted_crossing) << "\n"
       << "crossing: " << crossing(r.crossing) << "\n"
       << "planned_landing_error_m: " << FixedOrNone(plan.predicted.landing_error_m) << "\n"
       << "predicted_landing_error_m: " << FixedOrNone(r.predicted_landing_error_m) << "\n"
       << "landing_error_m: " << FixedOrNone(r.landing_error_m) << "\n"
       << "rest: " << (r.rested ? "yes" : "no (timeout)") << "\n"
-      << "final.pose: " << PoseText(r.final_state.X_WRing) << "\n"
+      << "final.pose: " << PoseText(r.final_state.X_WB) << "\n"
       << "over_peg: " << (r.over_peg.over_peg ? "yes" : "no") << " (" << r.over_peg.reason << ")\n";
 }
 

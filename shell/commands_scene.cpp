@@ -105,14 +105,14 @@ void RegisterSceneCommands(CommandTable& table) {
   struct Body {
     const char* name;
     void (SceneState::*set)(const Eigen::Isometry3d&);
-    void (PhysicsWorld::*set_live)(const Eigen::Isometry3d&);
+    const SceneBody& live;
     const char* frame;
   };
-  for (const Body body : {Body{"ring", &SceneState::SetRingPose, &PhysicsWorld::SetRingPose,
+  for (const Body body : {Body{"ring", &SceneState::SetRingPose, SceneBody::kRing,
                                "the ring's centre, z along its axis"},
-                          Body{"peg", &SceneState::SetPegPose, &PhysicsWorld::SetPegPose,
+                          Body{"peg", &SceneState::SetPegPose, SceneBody::kPeg,
                                "the peg cylinder's centre, z along its axis"},
-                          Body{"platform", &SceneState::SetPlatformPose, &PhysicsWorld::SetPlatformPose,
+                          Body{"platform", &SceneState::SetPlatformPose, SceneBody::kPlatform,
                                "the platform box's centre"}}) {
     table.Add({.name = std::string("set ") + body.name + " pose",
                .args = PoseArgSpecs(),
@@ -121,10 +121,10 @@ void RegisterSceneCommands(CommandTable& table) {
                        " in the world frame: X Y Z in m, then\n"
                        "optionally roll, pitch, yaw about the fixed x, y, z axes (rad, or deg with 'deg').\n"
                        "A running simulation moves the body there at once (the ring keeps its velocity).",
-               .handler = [set = body.set, set_live = body.set_live](CommandContext& c) {
+               .handler = [set = body.set, live = body.live](CommandContext& c) {
                  const Eigen::Isometry3d X_W = PoseFromArgs(c.args);
                  (c.session.RequireScene().*set)(X_W);
-                 if (c.session.world) ((*c.session.world).*set_live)(X_W);
+                 if (c.session.world) c.session.world->SetBodyPose(live, X_W);
                }});
   }
 }

@@ -61,6 +61,16 @@ void ShowScene(const SceneState& state, std::ostream& out) {
   } else {
     out << "ground: none\n";
   }
+  for (const ObjectSpec& object : scene.objects) {
+    const CollisionShape& shape = object.shape;
+    out << "object " << object.name << ": " << ShapeTypeName(shape.type);
+    if (shape.type == ShapeType::kBox) out << " size_m " << FixedList(shape.box_size_m);
+    if (shape.type != ShapeType::kBox) out << " radius_m " << Fixed(shape.radius_m);
+    if (shape.type == ShapeType::kCylinder) out << " length_m " << Fixed(shape.length_m);
+    out << " " << (object.is_free() ? "free mass_kg " + Fixed(object.mass_kg) : std::string("static")) << " friction "
+        << Fixed(object.friction) << "\n"
+        << object.name << ".pose: " << PoseText(object.X_WObject) << "\n";
+  }
   out << "gravity_mps2: " << FixedList(scene.gravity_W) << "\n"
       << "time_step_s: " << Fixed(scene.simulation.time_step_s) << "\n";
 }

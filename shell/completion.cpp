@@ -49,7 +49,13 @@ std::vector<std::string> ArgCandidates(const Session& session, const ArgSpec& sp
       }
       return names;
     }
-    case ArgKind::kBody: return {"robot", "ring", "peg", "platform", "ground"};
+    case ArgKind::kBody: {
+      std::vector<std::string> names = {"robot", "ring", "peg", "platform", "ground"};
+      if (session.scene) {
+        for (const ObjectSpec& object : session.scene->scene().objects) names.push_back(object.name);
+      }
+      return names;
+    }
     case ArgKind::kPath: return PathCandidates(session, partial);
     case ArgKind::kCommand: {
       std::vector<std::string> names;

@@ -15,20 +15,20 @@
 namespace ringtoss {
 
 struct LaunchReport {
-  RingState start;
+  BodyState start;
   std::optional<HeightCrossing> predicted_crossing;  // discrete-time flight (through air if on), no contact
   std::optional<HeightCrossing> crossing;            // from the simulated trajectory
   double predicted_landing_error_m = 0.0;            // NaN without a crossing
   double landing_error_m = 0.0;                      // NaN without a crossing
   bool rested = false;
   double end_time_s = 0.0;  // world time at rest (or at the timeout)
-  RingState final_state;
+  BodyState final_state;
   PegEncirclement over_peg;
 };
 
-// The ring keeps the orientation of `start.X_WRing`. Crossing times are relative to the launch.
+// The ring keeps the orientation of `start.X_WB`. Crossing times are relative to the launch.
 // Throws InputError for a non-finite start, a bad timeout or a scene of game peg_into_ring (its
 // ring is static), SimulationError from the world.
-LaunchReport LaunchRing(PhysicsWorld& world, const Scene& scene, const RingState& start, double timeout_s);
+LaunchReport LaunchRing(PhysicsWorld& world, const Scene& scene, const BodyState& start, double timeout_s);
 
 }  // namespace ringtoss

@@ -72,7 +72,7 @@ double CombinedSpinningFriction(const ContactCoefficients& a, const ContactCoeff
 
 GraspContactModel ContactModelFromWorld(const PhysicsWorld& world, const TossPlan& plan) {
   const ContactCoefficients pad = world.pad_coefficients();
-  const ContactCoefficients object = world.thrown_coefficients();
+  const ContactCoefficients object = world.coefficients(world.roles().thrown);
   GraspContactModel c;
   c.grip_force_N = world.gripper_force_limit_N();
   c.friction = CombinedFriction(pad, object);

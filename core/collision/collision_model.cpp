@@ -246,6 +246,15 @@ CollisionModel::CollisionModel(const Scene& scene, const RobotModel& robot) : sh
     ground_ = static_cast<int>(bodies_.size()) - 1;
     static_.push_back(ground_);
   }
+  // The scene's objects are obstacles where they start (a free one too: the planner does not
+  // foresee it moving).
+  for (const ObjectSpec& object : scene.objects) {
+    CollisionBody body;
+    body.name = object.name;
+    body.world_fixed = true;
+    static_.push_back(add_body(body, {{own(MakeShape(object.shape, "object " + object.name)), btTransform::getIdentity()}},
+                               object.X_WObject));
+  }
 
   // Allowed pairs.
   const int n = static_cast<int>(bodies_.size());

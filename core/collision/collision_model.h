@@ -1,7 +1,8 @@
 #pragma once
 // The planner's collision model of the robot and the scene: every robot link's URDF collision
 // primitives, the thrown object (the ring's capsules or hulls, or the peg's cylinder; carried by
-// the hand while held), the static scene (platform, the target: peg or ring, and the ground), and
+// the hand while held), the static scene (platform, the target: peg or ring, the ground and the
+// scene's objects, at their start poses), and
 // the signed distance between two bodies from Bullet's GJK/EPA (btGjkPairDetector) — the same
 // shapes the physics world collides, queried without a simulation. The ground is a half-space:
 // a body's distance to it is its support point against the ground's normal.
@@ -28,12 +29,12 @@ namespace ringtoss {
 enum class CollisionRole {
   kRobotLink,  // moves with the robot's joints
   kThrown,     // the thrown object: at its scene pose until grasped, then with the hand
-  kStatic,     // platform, target (peg, or the ring in peg_into_ring)
+  kStatic,     // platform, target (peg, or the ring in peg_into_ring), the scene's objects
   kGround,     // the half-space below the ground plane
 };
 
 struct CollisionBody {
-  std::string name;  // the link's name, or "ring", "peg", "platform", "ground"
+  std::string name;  // the link's name, or "ring", "peg", "platform", "ground", an object's name
   CollisionRole role = CollisionRole::kStatic;
   int link = -1;     // robot link index (kRobotLink)
   // Fixed to the world: a static object, or a robot link no joint moves.
@@ -72,7 +73,7 @@ class CollisionModel {
   int thrown_body() const { return thrown_; }
   int ground_body() const { return ground_; }  // -1 without a ground
   double ground_height_m() const { return ground_height_m_; }
-  // The static scene bodies (platform, target, ground), in that order.
+  // The static scene bodies (platform, target, ground, the scene's objects), in that order.
   const std::vector<int>& static_bodies() const { return static_; }
   // The robot's bodies, in link order.
   const std::vector<int>& robot_bodies() const { return robot_; }

@@ -9,18 +9,19 @@ namespace ringtoss {
 RobotContactWatch::RobotContactWatch(const Scene& scene, const RobotModel& robot, double self_check_every_s)
     : robot_(&robot), X_WBase_(scene.robot.X_WBase), model_(scene, robot), self_check_every_s_(self_check_every_s) {
   const SceneBody thrown = RolesOf(scene.game).thrown;
-  for (SceneBody b : {SceneBody::kRing, SceneBody::kPeg, SceneBody::kPlatform, SceneBody::kGround}) {
+  for (const SceneBody& b : {SceneBody::kRing, SceneBody::kPeg, SceneBody::kPlatform, SceneBody::kGround}) {
     if (b != thrown && (b != SceneBody::kGround || scene.ground.enabled)) bodies_.push_back(b);
   }
+  for (const ObjectSpec& object : scene.objects) bodies_.push_back(SceneBody(object.name));
   for (int b : model_.robot_bodies()) {
     if (model_.bodies()[b].world_fixed) grounded_links_.push_back(model_.bodies()[b].name);
   }
 }
 
 void RobotContactWatch::Observe(const PhysicsWorld& world) {
-  for (SceneBody body : bodies_) {
+  for (const SceneBody& body : bodies_) {
     if (!world.Touches(SceneBody::kRobot, body)) continue;
-    const std::string name = SceneBodyName(body);
+    const std::string& name = body.name();
     double force_N = 0.0;
     std::string first_link;
     for (const ContactReport& c : world.Contacts(SceneBody::kRobot)) {

@@ -24,7 +24,7 @@ std::string Num(double v) { return FixedText(v, kDecimals); }
 // What a contact pair is, from the thrown object's point of view.
 enum class Pair { kRobotScene, kRobotThrown, kThrownScene, kOther };
 
-Pair Classify(const RecordedContact& c, SceneBody thrown) {
+Pair Classify(const RecordedContact& c, const SceneBody& thrown) {
   const bool robot = c.body_a == SceneBody::kRobot || c.body_b == SceneBody::kRobot;
   const bool touches_thrown = c.body_a == thrown || c.body_b == thrown;
   if (robot && touches_thrown) return Pair::kRobotThrown;
@@ -39,7 +39,7 @@ struct ContactSummary {
   std::vector<std::string> links;  // robot links touching, in first-touch order
 };
 
-ContactSummary Summarize(const RunStep& step, const RobotModel& robot, SceneBody thrown, Pair pair) {
+ContactSummary Summarize(const RunStep& step, const RobotModel& robot, const SceneBody& thrown, Pair pair) {
   ContactSummary s;
   for (const RecordedContact& c : step.contacts) {
     if (Classify(c, thrown) != pair) continue;
@@ -106,7 +106,7 @@ std::string FormatRunLogCsv(const RunLogInput& in, double every_s) {
   CheckSceneName(in.scene_name);
   const std::vector<std::size_t> picked = SelectRunSteps(in.recording, in.plan, in.report, every_s);
   const SceneBody thrown = in.recording.thrown_body;
-  const std::string T = SceneBodyName(thrown);
+  const std::string T = thrown.name();
   std::string out = "# ringtoss executed run (format: docs/run-log.md)\n";
   if (!in.scene_name.empty()) out += "# scene: " + in.scene_name + "\n";
   out += "# " + SummaryLine(in) + "\n";
@@ -164,7 +164,7 @@ std::string FormatRunLogJson(const RunLogInput& in, double every_s) {
   CheckSceneName(in.scene_name);
   const std::vector<std::size_t> picked = SelectRunSteps(in.recording, in.plan, in.report, every_s);
   const SceneBody thrown = in.recording.thrown_body;
-  const std::string T = SceneBodyName(thrown);
+  const std::string T = thrown.name();
   const ExecutionReport& r = in.report;
   std::string out = "{\n  \"format\": \"ringtoss run log (docs/run-log.md)\",\n";
   out += "  \"scene\": " + JsonQuote(in.scene_name) + ",\n";

@@ -14,7 +14,7 @@ int RecordedLinkIndex(const RobotModel& robot, const std::string& body, const st
 }  // namespace
 
 RunRecorder::RunRecorder(const PhysicsWorld& world, const RobotModel& robot) : robot_(robot), t0_s_(world.time_s()) {
-  recording_.thrown_body = world.thrown_body();
+  recording_.thrown_body = world.roles().thrown;
   recording_.time_step_s = world.time_step_s();
 }
 
@@ -29,11 +29,11 @@ void RunRecorder::Record(const PhysicsWorld& world) {
     step.gripper_width_m = world.gripper_width_m();
     step.gripper_force_N = world.gripper_force_N();
   }
-  step.thrown = world.thrown_state();
+  step.thrown = world.body_state(world.roles().thrown);
   for (const ContactReport& c : world.Contacts()) {
     RecordedContact r;
-    r.body_a = ParseSceneBody(c.body_a);
-    r.body_b = ParseSceneBody(c.body_b);
+    r.body_a = SceneBody(c.body_a);
+    r.body_b = SceneBody(c.body_b);
     r.link_a = RecordedLinkIndex(robot_, c.body_a, c.link_a);
     r.link_b = RecordedLinkIndex(robot_, c.body_b, c.link_b);
     r.p_W = c.p_W;

@@ -94,10 +94,10 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
     world.ReleaseThrownWeld();
     report.released = true;
     report.release_time_s = plan_time();
-    report.release_state = world.thrown_state();
+    report.release_state = world.body_state(world.roles().thrown);
   } else if (report.dropped_early) {
     report.released = true;
-    report.release_state = world.thrown_state();
+    report.release_state = world.body_state(world.roles().thrown);
   } else {
     const double give_up_s = plan_time() + kReleaseWindow_s;
     while (plan_time() < give_up_s - 0.5 * h) {
@@ -105,7 +105,7 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
       if (!world.ThrownTouches(SceneBody::kRobot)) {
         report.released = true;
         report.release_time_s = plan_time() - h;  // touched during the previous step, not this one
-        report.release_state = world.thrown_state();
+        report.release_state = world.body_state(world.roles().thrown);
         break;
       }
     }
@@ -116,18 +116,18 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
   const RestCriteria rest;
   const long long hold_steps = static_cast<long long>(std::ceil(rest.hold_s / h - 1e-9));
   const long long max_steps = static_cast<long long>(std::ceil(options.landing_timeout_s / h - 1e-9));
-  std::vector<TrajectorySample> samples{{plan_time(), world.thrown_state().X_WB.translation()}};
-  report.flight.push_back({plan_time(), world.thrown_state()});
+  std::vector<TrajectorySample> samples{{plan_time(), world.body_state(world.roles().thrown).X_WB.translation()}};
+  report.flight.push_back({plan_time(), world.body_state(world.roles().thrown)});
   long long slow_steps = 0;
   for (long long k = 0; k < max_steps; ++k) {
     step();
-    const BodyState thrown = world.thrown_state();
+    const BodyState thrown = world.body_state(world.roles().thrown);
     report.flight.push_back({plan_time(), thrown});
     samples.push_back({plan_time(), thrown.X_WB.translation()});
     if (report.released && !report.robot_touched_after_release && world.ThrownTouches(SceneBody::kRobot)) {
       report.robot_touched_after_release = true;
       report.robot_touch_time_s = plan_time();
-      for (const auto& c : world.Contacts(world.thrown_body())) {
+      for (const auto& c : world.Contacts(world.roles().thrown)) {
         if (c.body_a == "robot" || c.body_b == "robot") report.robot_touch_link = c.body_a == "robot" ? c.link_a : c.link_b;
       }
     }
@@ -141,7 +141,7 @@ ExecutionReport ExecuteTossPlan(PhysicsWorld& world, const Scene& scene, const R
   report.crossing = FindDescendingCrossing(samples, p_goal_W.z());
   report.landing_error_m = report.crossing ? (report.crossing->p_W - p_goal_W).norm()
                                            : std::numeric_limits<double>::quiet_NaN();
-  report.final_state = world.thrown_state();
+  report.final_state = world.body_state(world.roles().thrown);
   if (scene.game == Game::kPegIntoRing) {
     report.in_ring = EvaluatePegInRing(report.final_state.X_WB, scene.peg, scene.ring.X_WRing, scene.ring);
   } else {

@@ -239,7 +239,7 @@ std::string TrialsSetupFingerprint(const Scene& scene, const TossTrialSetup& set
           << ShortestText(p.finger_stiffness_N_per_m) << ' ' << ShortestText(p.finger_damping_Ns_per_m);
   Mix(hash, physics.str());
   for (const auto& [body, f] : setup.world.friction_overrides) {
-    Mix(hash, std::string(SceneBodyName(body)) + " " + ShortestText(f.friction) + " " +
+    Mix(hash, body.name() + " " + ShortestText(f.friction) + " " +
                   (f.spinning_m ? ShortestText(*f.spinning_m) : "-") + " " +
                   (f.rolling_m ? ShortestText(*f.rolling_m) : "-"));
   }

@@ -13,6 +13,7 @@
 #include "core/dynamics/inverse_dynamics.h"
 #include "core/model/robot_model.h"
 #include "core/physics/gripper_joints.h"
+#include "core/physics/robot_controller.h"
 #include "core/trajectory/joint_trajectory.h"
 
 namespace ringtoss {
@@ -37,7 +38,7 @@ struct ControllerGains {
   double gripper_open_speed_mps = 0.42;  // ... and opening speed
 };
 
-class JointController {
+class JointController : public RobotController {
  public:
   // `model` must outlive the controller (the world owns both). The robot starts held at q.
   JointController(const RobotModel& model, const Eigen::Isometry3d& X_WBase, const Eigen::Vector3d& gravity_W,
@@ -46,7 +47,8 @@ class JointController {
   // The efforts for the step from time_s with the robot at (q, qd): controller output after the
   // effort and force limits. In motor mode the arm joints' entries are 0 (the motors act) and
   // q_reference()/qd_reference() are the motors' targets.
-  const Eigen::VectorXd& Efforts(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double time_s, double h);
+  const Eigen::VectorXd& Efforts(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double time_s,
+                                 double h) override;
   const Eigen::VectorXd& q_reference() const { return q_ref_; }
   const Eigen::VectorXd& qd_reference() const { return qd_ref_; }
 
@@ -55,7 +57,7 @@ class JointController {
   const std::vector<bool>& arm_joints() const { return arm_joint_; }
 
   // The robot teleported to q: hold it there, the fingers included.
-  void Reset(const Eigen::VectorXd& q);
+  void Reset(const Eigen::VectorXd& q) override;
   // Hold the arm joints at q (the fingers keep their own command).
   void Hold(const Eigen::VectorXd& q);
   // Follow a trajectory whose start_time_s() is time_s, sampled every h from then. Throws

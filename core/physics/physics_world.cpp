@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "core/kinematics/kinematics.h"
 #include "core/math/free_rotation.h"
@@ -20,9 +21,11 @@
 #include "core/physics/direct_contact_solver.h"
 #include "core/physics/gripper_joints.h"
 #include "core/physics/ring_shape.h"
+#include "core/physics/robot_controller.h"
 #include "core/physics/robot_multibody.h"
 #include "core/scene/scene_state.h"
 #include "core/text/number_text.h"
+#include "core/text/quote_text.h"
 
 namespace ringtoss {
 namespace {
@@ -92,16 +95,52 @@ double PadSpinningFriction_m(const GripperJoints& gripper, double pad_friction) 
   return pad_friction * gripper.pad_width_m / 4;
 }
 
+// A box, cylinder or sphere as Bullet collides it (its default margins; a cylinder along z).
+std::unique_ptr<btCollisionShape> MakeObjectShape(const CollisionShape& shape) {
+  switch (shape.type) {
+    case ShapeType::kBox: return std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(shape.box_size_m / 2)));
+    case ShapeType::kCylinder:
+      return std::make_unique<btCylinderShapeZ>(btVector3(shape.radius_m, shape.radius_m, shape.length_m / 2));
+    case ShapeType::kSphere: return std::make_unique<btSphereShape>(shape.radius_m);
+    case ShapeType::kCapsule: break;
+  }
+  throw InputError(std::string("an object cannot be a ") + ShapeTypeName(shape.type));
+}
+
+// A body of the world: its collision shape, its Bullet body and where its frame B lies.
+struct WorldBody {
+  explicit WorldBody(SceneBody name) : id(std::move(name)) {}
+  SceneBody id;
+  RingCollisionShape ring_shape;            // the ring's pieces
+  std::unique_ptr<btCollisionShape> shape;  // any other body's
+  std::unique_ptr<btRigidBody> rigid;
+  // The Bullet body's frame is at the centre of mass: p_BCm from B's origin (the dented ring's is
+  // off its centre; every other body's B is its centre of mass).
+  Eigen::Vector3d p_BCm = Eigen::Vector3d::Zero();
+  bool free = false;
+};
+
+// How a body's collider touches (Bullet's coefficients).
+struct Surface {
+  double friction = 1.0;
+  double spinning_m = 0.0;
+  double rolling_m = 0.0;
+};
+
+// Index of the robot among the bodies a collider can belong to (the others are indices of bodies).
+constexpr int kRobotIndex = -1;
+
 }  // namespace
 
 struct PhysicsWorld::Impl {
   Impl(const Scene& scene_in, const RobotModel& robot_model)
-      : scene(scene_in), model(robot_model), roles(RolesOf(scene.game)) {}
+      : scene(scene_in), model(robot_model), roles(RolesOf(scene.game)), gripper(FindGripper(model)) {}
 
   Scene scene;
   // A copy: a caller's model may go (the shell's `load` replaces it) while the world lives.
   RobotModel model;
   TossRoles roles;
+  std::optional<GripperJoints> gripper;
 
   btDefaultCollisionConfiguration collision_configuration;
   // Capsule-box pairs in closed form (capsule_box_collision.h), both orders; they outlive the
@@ -114,8 +153,7 @@ struct PhysicsWorld::Impl {
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
 
   std::unique_ptr<RobotMultibody> robot;
-  std::unique_ptr<JointController> controller;
-  const std::optional<GripperJoints>& gripper() const { return controller->gripper(); }
+  std::unique_ptr<RobotController> controller;
   std::unique_ptr<btMultiBodyGearConstraint> finger_gear;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
   std::unique_ptr<btMultiBodyFixedConstraint> weld;  // the ideal grasp of the thrown object, while it holds
@@ -125,18 +163,14 @@ struct PhysicsWorld::Impl {
   int weld_link = -1;
   Eigen::Isometry3d X_LWelded = Eigen::Isometry3d::Identity();
 
-  RingCollisionShape ring_shape;
-  std::unique_ptr<btRigidBody> ring;
-  // The ring body's frame is at its centre of mass: p_RCm from the ring's centre (dented ring).
-  Eigen::Vector3d p_RCm = Eigen::Vector3d::Zero();
-  std::unique_ptr<btCylinderShapeZ> peg_shape;
-  std::unique_ptr<btRigidBody> peg;
-  std::unique_ptr<btBoxShape> platform_shape;
-  std::unique_ptr<btRigidBody> platform;
-  std::unique_ptr<GroundPlaneShape> ground_shape;
-  std::unique_ptr<btRigidBody> ground;
+  // In the order built: ring, peg, platform, ground (when enabled), the scene's objects.
+  std::vector<WorldBody> bodies;
+  std::vector<SceneBody> body_ids;
+  int thrown = -1;  // index of roles.thrown
 
-  btRigidBody& ThrownBody() const { return roles.thrown == SceneBody::kPeg ? *peg : *ring; }
+  WorldBody& Thrown() { return bodies[static_cast<std::size_t>(thrown)]; }
+  const WorldBody& Thrown() const { return bodies[static_cast<std::size_t>(thrown)]; }
+  btRigidBody& ThrownBody() { return *Thrown().rigid; }
   // The thrown body as the air sees it; set only when scene.air is on (core/physics/air_wrench.h).
   std::optional<AirBody> thrown_air;
 
@@ -145,20 +179,55 @@ struct PhysicsWorld::Impl {
     if (finger_gear) world->removeMultiBodyConstraint(finger_gear.get());
     if (weld) world->removeMultiBodyConstraint(weld.get());
     for (auto& motor : motors) world->removeMultiBodyConstraint(motor.get());
-    for (btRigidBody* body : {ring.get(), peg.get(), platform.get(), ground.get()}) {
-      if (body) world->removeRigidBody(body);
+    for (WorldBody& body : bodies) {
+      if (body.rigid) world->removeRigidBody(body.rigid.get());
     }
     robot.reset();
     world.reset();
   }
 
-  std::optional<SceneBody> BodyOf(const btCollisionObject* object) const {
-    if (object == ring.get()) return SceneBody::kRing;
-    if (object == peg.get()) return SceneBody::kPeg;
-    if (object == platform.get()) return SceneBody::kPlatform;
-    if (object == ground.get()) return SceneBody::kGround;
-    if (robot->BodyOfCollider(object)) return SceneBody::kRobot;
+  // The joint controller, when it is the one supplying the efforts.
+  JointController& Joint() const {
+    auto* joint = dynamic_cast<JointController*>(controller.get());
+    if (!joint) throw InputError("the robot's controller was replaced: it takes no joint or gripper commands");
+    return *joint;
+  }
+
+  std::optional<int> IndexOf(const SceneBody& body) const {
+    if (body == SceneBody::kRobot) return kRobotIndex;
+    for (std::size_t i = 0; i < body_ids.size(); ++i) {
+      if (body_ids[i] == body) return static_cast<int>(i);
+    }
     return std::nullopt;
+  }
+  std::string BodyList() const {
+    std::string list = SceneBody::kRobot.name();
+    for (const SceneBody& id : body_ids) list += ", " + id.name();
+    return list;
+  }
+  int RequireIndex(const SceneBody& body) const {
+    if (const auto index = IndexOf(body)) return *index;
+    if (body == SceneBody::kGround) throw InputError("the scene has no ground (ground.enabled is false)");
+    throw InputError("unknown body " + QuotedWord(body.name()) + " (bodies: " + BodyList() + ")");
+  }
+  // A body other than the robot.
+  WorldBody& Require(const SceneBody& body) {
+    const int index = RequireIndex(body);
+    if (index == kRobotIndex) throw InputError("the robot's state is its joints' (q, qd), not a body's");
+    return bodies[static_cast<std::size_t>(index)];
+  }
+  const WorldBody& Require(const SceneBody& body) const { return const_cast<Impl*>(this)->Require(body); }
+
+  // The body (index, or kRobotIndex) a collider belongs to.
+  std::optional<int> IndexOf(const btCollisionObject* object) const {
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      if (object == bodies[i].rigid.get()) return static_cast<int>(i);
+    }
+    if (robot->BodyOfCollider(object)) return kRobotIndex;
+    return std::nullopt;
+  }
+  const SceneBody& IdOf(int index) const {
+    return index == kRobotIndex ? SceneBody::kRobot : body_ids[static_cast<std::size_t>(index)];
   }
 
   std::string LinkName(const btCollisionObject* object) const {
@@ -168,14 +237,14 @@ struct PhysicsWorld::Impl {
 
   // The fingers' colliders (multibody link = q index) get the pads' torsional friction.
   void SetPadSpinningFriction(double pad_friction) {
-    if (!gripper()) return;
-    for (const int finger : {gripper()->left, gripper()->right}) {
+    if (!gripper) return;
+    for (const int finger : {gripper->left, gripper->right}) {
       btMultiBodyLinkCollider* collider = robot->multibody().getLink(finger).m_collider;
-      if (collider) collider->setSpinningFriction(PadSpinningFriction_m(*gripper(), pad_friction));
+      if (collider) collider->setSpinningFriction(PadSpinningFriction_m(*gripper, pad_friction));
     }
   }
 
-  // The thrown body's rotation as a free rigid body's (free_rotation.h), with Bullet's solver for
+  // A free body's rotation as a free rigid body's (free_rotation.h), with Bullet's solver for
   // the contacts. Before the step: the body's ω becomes the one free rotation reaches at the
   // step's end (the gyroscopic change), so the contact impulses are solved on top of it. After:
   // L = L_before + the contacts' angular impulse (Bullet applies it through the inertia at the
@@ -183,24 +252,24 @@ struct PhysicsWorld::Impl {
   // right only for a sphere), and ω = I_W(R_after)⁻¹·L. Bullet's centre-of-mass translation
   // stands. Without contacts L is exactly conserved.
   struct FreeTurn {
+    btRigidBody* body = nullptr;
     Eigen::Matrix3d R_before;
     Eigen::Vector3d L_before_W;
     Eigen::Vector3d w_free_W;  // ω at the step's end without contacts
   };
-  Eigen::Matrix3d InertiaW(const Eigen::Matrix3d& R, const Eigen::Vector3d& I_B) const {
+  static Eigen::Matrix3d InertiaW(const Eigen::Matrix3d& R, const Eigen::Vector3d& I_B) {
     return R * I_B.asDiagonal() * R.transpose();
   }
-  FreeTurn StartFreeTurn(const Eigen::Matrix3d& R_before, double h) {
-    btRigidBody& body = ThrownBody();
+  static FreeTurn StartFreeTurn(btRigidBody& body, const Eigen::Matrix3d& R_before, double h) {
     const Eigen::Vector3d I_B = ToEigen(body.getInvInertiaDiagLocal()).cwiseInverse();
-    FreeTurn turn{R_before, InertiaW(R_before, I_B) * ToEigen(body.getAngularVelocity()), Eigen::Vector3d::Zero()};
+    FreeTurn turn{&body, R_before, InertiaW(R_before, I_B) * ToEigen(body.getAngularVelocity()), Eigen::Vector3d::Zero()};
     const Eigen::Matrix3d R_free = RotateFreely(R_before, turn.L_before_W, I_B, h);
     turn.w_free_W = InertiaW(R_free, I_B.cwiseInverse()) * turn.L_before_W;
     body.setAngularVelocity(ToBt(turn.w_free_W));
     return turn;
   }
   void FinishFreeTurn(const FreeTurn& turn, double h) {
-    btRigidBody& body = ThrownBody();
+    btRigidBody& body = *turn.body;
     const Eigen::Vector3d I_B = ToEigen(body.getInvInertiaDiagLocal()).cwiseInverse();
     const Eigen::Vector3d dw_W = ToEigen(body.getAngularVelocity()) - turn.w_free_W;  // from the contacts
     const Eigen::Vector3d L_W = turn.L_before_W + InertiaW(turn.R_before, I_B) * dw_W;
@@ -212,13 +281,146 @@ struct PhysicsWorld::Impl {
     world->updateSingleAabb(&body);
   }
 
-  std::unique_ptr<btRigidBody> MakeStatic(btCollisionShape& shape, const Eigen::Isometry3d& X_W, double friction) {
-    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, &shape);
-    info.m_startWorldTransform = ToBt(X_W);
-    info.m_friction = friction;
-    auto body = std::make_unique<btRigidBody>(info);
-    world->addRigidBody(body.get());
-    return body;
+  // Puts the body in the world at X_WB: static without a mass, else a free body with principal
+  // moments I_kgm2 along B's axes. Free bodies never sleep and turn as free rigid bodies (Step),
+  // not by Bullet's implicit gyroscopic term.
+  void AddRigid(WorldBody& body, btCollisionShape& shape, double mass_kg, const Eigen::Vector3d& I_kgm2,
+                const Eigen::Isometry3d& X_WB, const Surface& surface) {
+    body.free = mass_kg > 0.0;
+    btRigidBody::btRigidBodyConstructionInfo info(body.free ? mass_kg : 0.0, nullptr, &shape,
+                                                  body.free ? ToBt(I_kgm2) : btVector3(0, 0, 0));
+    info.m_startWorldTransform = ToBt(X_WB * Eigen::Translation3d(body.p_BCm));
+    info.m_friction = surface.friction;
+    info.m_spinningFriction = surface.spinning_m;
+    info.m_rollingFriction = surface.rolling_m;
+    info.m_linearDamping = 0.0;
+    info.m_angularDamping = 0.0;
+    body.rigid = std::make_unique<btRigidBody>(info);
+    if (body.free) {
+      body.rigid->setActivationState(DISABLE_DEACTIVATION);
+      body.rigid->setFlags(0);
+    }
+    world->addRigidBody(body.rigid.get());
+  }
+
+  WorldBody& NewBody(const SceneBody& id) {
+    bodies.emplace_back(id);
+    body_ids.push_back(id);
+    return bodies.back();
+  }
+
+  BodyState StateOf(const WorldBody& body) const {
+    const btRigidBody& rigid = *body.rigid;
+    const Eigen::Isometry3d X_WCm = ToEigen(rigid.getWorldTransform());
+    BodyState state;
+    state.X_WB = X_WCm * Eigen::Translation3d(-body.p_BCm);
+    state.w_WB = ToEigen(rigid.getAngularVelocity());
+    // Velocity of B's origin, not of the centre of mass.
+    state.v_WB = ToEigen(rigid.getLinearVelocity()) +
+                 state.w_WB.cross(Eigen::Vector3d(state.X_WB.translation() - X_WCm.translation()));
+    return state;
+  }
+
+  void SetStateOf(WorldBody& body, const BodyState& state) {
+    const char* what = body.id.name().c_str();
+    CheckFinite(state.X_WB, what);
+    CheckVelocity(state.v_WB, state.w_WB, what);
+    btRigidBody& rigid = *body.rigid;
+    const Eigen::Isometry3d X_WCm = state.X_WB * Eigen::Translation3d(body.p_BCm);
+    if (!body.free) {
+      if (!state.v_WB.isZero(0.0) || !state.w_WB.isZero(0.0)) {
+        throw InputError("the " + body.id.name() + " is static" +
+                         (body.id == roles.target ? " (the target of game " + std::string(GameName(scene.game)) + ")"
+                                                  : std::string()) +
+                         ": it cannot be given a velocity");
+      }
+      rigid.setWorldTransform(ToBt(X_WCm));
+      world->updateSingleAabb(&rigid);
+      return;
+    }
+    const Eigen::Vector3d v_WCm =
+        state.v_WB + state.w_WB.cross(Eigen::Vector3d(X_WCm.translation() - state.X_WB.translation()));
+    rigid.setWorldTransform(ToBt(X_WCm));
+    rigid.updateInertiaTensor();  // the solver's world inertia follows the new orientation
+    rigid.setInterpolationWorldTransform(rigid.getWorldTransform());
+    rigid.setLinearVelocity(ToBt(v_WCm));
+    rigid.setAngularVelocity(ToBt(state.w_WB));
+    rigid.setInterpolationLinearVelocity(rigid.getLinearVelocity());
+    rigid.setInterpolationAngularVelocity(rigid.getAngularVelocity());
+    rigid.clearForces();
+    world->updateSingleAabb(&rigid);
+  }
+
+  // The scene's bodies, in a fixed order (Bullet's results depend on it).
+  void BuildBodies(const PhysicsSettings& settings) {
+    bodies.reserve(4 + scene.objects.size());  // WorldBody moves, but Bullet keeps no pointer to it
+    RingShapeOptions ring_options;
+    ring_options.segments = settings.ring_segments;
+    {
+      // The ring: a torus of segments with the torus's own mass properties; the ring frame axes
+      // are principal for every profile.
+      WorldBody& ring = NewBody(SceneBody::kRing);
+      ring.ring_shape = BuildRingCollisionShape(scene.ring, ring_options);
+      const RingMassProperties mass = ComputeRingMassProperties(scene.ring, ring_options);
+      ring.p_BCm = mass.p_RCm_m;
+      btCompoundShape& compound = *ring.ring_shape.compound;
+      for (int i = 0; i < compound.getNumChildShapes(); ++i) {
+        btTransform X_CmChild = compound.getChildTransform(i);
+        X_CmChild.setOrigin(X_CmChild.getOrigin() - ToBt(ring.p_BCm));
+        compound.updateChildTransform(i, X_CmChild, /*shouldRecalculateLocalAabb=*/i + 1 == compound.getNumChildShapes());
+      }
+      const bool thrown_ring = roles.thrown == ring.id;  // else static
+      AddRigid(ring, compound, thrown_ring ? mass.mass_kg : 0.0, mass.I_principal_kgm2, scene.ring.X_WRing,
+               {scene.ring.friction, scene.ring.spinning_friction_m, scene.ring.rolling_friction_m});
+      // Positional friction anchors: without them Bullet's velocity-level friction lets a pinched
+      // ring creep (measured: 7 mm in 2 s at 5 N grip; 0.03 mm with anchors).
+      if (ring.free) {
+        ring.rigid->setCollisionFlags(ring.rigid->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+      }
+    }
+    {
+      // The peg: static, unless thrown. No friction anchors (unlike the ring): anchored to the
+      // opening pads, the released peg was dragged sideways for 44 ms (0.3 m/s off the planned
+      // release velocity, 5.5 cm landing error); without them it leaves in 6 ms, and the 19 N
+      // pinch holds it to 1 mm anyway.
+      WorldBody& peg = NewBody(SceneBody::kPeg);
+      const bool thrown_peg = roles.thrown == peg.id;
+      if (thrown_peg && !(scene.peg.mass_kg > 0.0)) throw InputError("the thrown peg needs a mass > 0 kg");
+      ObjectSpec cylinder;
+      cylinder.shape.type = ShapeType::kCylinder;
+      cylinder.shape.radius_m = scene.peg.radius_m;
+      cylinder.shape.length_m = scene.peg.length_m;
+      cylinder.mass_kg = thrown_peg ? scene.peg.mass_kg : 0.0;
+      peg.shape = MakeObjectShape(cylinder.shape);
+      AddRigid(peg, *peg.shape, cylinder.mass_kg, ObjectPrincipalInertia(cylinder), scene.peg.X_WCylinder,
+               {scene.peg.friction});
+    }
+    {
+      WorldBody& platform = NewBody(SceneBody::kPlatform);
+      CollisionShape box;
+      box.box_size_m = scene.platform.size_m;
+      platform.shape = MakeObjectShape(box);
+      AddRigid(platform, *platform.shape, 0.0, Eigen::Vector3d::Zero(), scene.platform.X_WBox,
+               {scene.platform.friction});
+    }
+    if (scene.ground.enabled) {
+      WorldBody& ground = NewBody(SceneBody::kGround);
+      ground.shape = std::make_unique<GroundPlaneShape>();
+      Eigen::Isometry3d X_WGround = Eigen::Isometry3d::Identity();
+      X_WGround.translation() = Eigen::Vector3d(0, 0, scene.ground.height_m);
+      AddRigid(ground, *ground.shape, 0.0, Eigen::Vector3d::Zero(), X_WGround, {scene.ground.friction});
+    }
+    for (const ObjectSpec& object : scene.objects) {
+      WorldBody& body = NewBody(SceneBody(object.name));
+      body.shape = MakeObjectShape(object.shape);
+      AddRigid(body, *body.shape, object.mass_kg, ObjectPrincipalInertia(object), object.X_WObject,
+               {object.friction});
+    }
+    thrown = *IndexOf(roles.thrown);
+    if (scene.air.enabled) {
+      ValidateAirSettings(scene.air);
+      thrown_air = ThrownAirBody(scene, roles, ring_options);
+    }
   }
 };
 
@@ -269,7 +471,7 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const RobotModel& robot_model, co
                               scene.simulation.gripper_open_speed_mps};
   s.controller = std::make_unique<JointController>(robot, scene.robot.X_WBase, scene.gravity_W, gains,
                                                    scene.robot.gripper_force_limit_N, q);
-  if (const auto& gripper = s.gripper()) {
+  if (const auto& gripper = s.gripper) {
     // Both fingers move as one: q_left - q_right = 0 (each q is that finger's distance from the centre).
     s.finger_gear = std::make_unique<btMultiBodyGearConstraint>(
         &s.robot->multibody(), gripper->left, &s.robot->multibody(), gripper->right, btVector3(0, 0, 0),
@@ -281,7 +483,7 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const RobotModel& robot_model, co
   }
   if (settings.control == ControlMode::kJointMotors) {
     for (int k = 0; k < robot.num_positions(); ++k) {
-      if (!s.controller->arm_joints()[k]) continue;
+      if (!s.Joint().arm_joints()[k]) continue;
       const double effort = robot.joints()[robot.movable_joints()[k]].limits.effort;
       auto motor = std::make_unique<btMultiBodyJointMotor>(&s.robot->multibody(), k, 0.0,
                                                             effort * scene.simulation.time_step_s);
@@ -290,73 +492,7 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const RobotModel& robot_model, co
     }
   }
 
-  // The ring: a torus of segments with the torus's own mass properties.
-  RingShapeOptions ring_options;
-  ring_options.segments = settings.ring_segments;
-  s.ring_shape = BuildRingCollisionShape(scene.ring, ring_options);
-  const RingMassProperties mass = ComputeRingMassProperties(scene.ring, ring_options);
-  s.p_RCm = mass.p_RCm_m;
-  btCompoundShape& compound = *s.ring_shape.compound;
-  for (int i = 0; i < compound.getNumChildShapes(); ++i) {
-    btTransform X_CmChild = compound.getChildTransform(i);
-    X_CmChild.setOrigin(X_CmChild.getOrigin() - ToBt(s.p_RCm));
-    compound.updateChildTransform(i, X_CmChild, /*shouldRecalculateLocalAabb=*/i + 1 == compound.getNumChildShapes());
-  }
-  const bool ring_free = s.roles.thrown == SceneBody::kRing;  // static in peg_into_ring: mass 0
-  btRigidBody::btRigidBodyConstructionInfo ring_info(
-      ring_free ? mass.mass_kg : 0.0, nullptr, s.ring_shape.compound.get(),
-      ring_free ? ToBt(mass.I_principal_kgm2) : btVector3(0, 0, 0));  // the ring frame axes are principal for every profile
-  ring_info.m_startWorldTransform = ToBt(scene.ring.X_WRing * Eigen::Translation3d(s.p_RCm));
-  ring_info.m_friction = scene.ring.friction;
-  ring_info.m_spinningFriction = scene.ring.spinning_friction_m;
-  ring_info.m_rollingFriction = scene.ring.rolling_friction_m;
-  ring_info.m_linearDamping = 0.0;
-  ring_info.m_angularDamping = 0.0;
-  s.ring = std::make_unique<btRigidBody>(ring_info);
-  if (ring_free) {
-    s.ring->setActivationState(DISABLE_DEACTIVATION);
-    s.ring->setFlags(0);  // no implicit gyroscopic term: Step turns the body (StartFreeTurn)
-    // Positional friction anchors: without them Bullet's velocity-level friction lets a pinched ring
-    // creep (measured: 7 mm in 2 s at 5 N grip; 0.03 mm with anchors).
-    s.ring->setCollisionFlags(s.ring->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
-  }
-  s.world->addRigidBody(s.ring.get());
-
-  s.peg_shape = std::make_unique<btCylinderShapeZ>(btVector3(scene.peg.radius_m, scene.peg.radius_m,
-                                                             scene.peg.length_m / 2));
-  if (s.roles.thrown == SceneBody::kPeg) {
-    if (!(scene.peg.mass_kg > 0.0)) throw InputError("the thrown peg needs a mass > 0 kg");
-    // A solid cylinder about its centre: (3 r² + L²) m / 12 across, r² m / 2 along the axis.
-    const double m = scene.peg.mass_kg, r = scene.peg.radius_m, L = scene.peg.length_m;
-    const double I_across = m * (3.0 * r * r + L * L) / 12.0;
-    btRigidBody::btRigidBodyConstructionInfo peg_info(m, nullptr, s.peg_shape.get(),
-                                                      btVector3(I_across, I_across, 0.5 * m * r * r));
-    peg_info.m_startWorldTransform = ToBt(scene.peg.X_WCylinder);
-    peg_info.m_friction = scene.peg.friction;
-    peg_info.m_linearDamping = 0.0;
-    peg_info.m_angularDamping = 0.0;
-    s.peg = std::make_unique<btRigidBody>(peg_info);
-    s.peg->setActivationState(DISABLE_DEACTIVATION);
-    s.peg->setFlags(0);  // as the ring's
-    // No friction anchors (unlike the ring): anchored to the opening pads, the released peg was
-    // dragged sideways for 44 ms (0.3 m/s off the planned release velocity, 5.5 cm landing
-    // error); without them it leaves in 6 ms, and the 19 N pinch holds it to 1 mm anyway.
-    s.world->addRigidBody(s.peg.get());
-  } else {
-    s.peg = s.MakeStatic(*s.peg_shape, scene.peg.X_WCylinder, scene.peg.friction);
-  }
-  s.platform_shape = std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(scene.platform.size_m / 2)));
-  s.platform = s.MakeStatic(*s.platform_shape, scene.platform.X_WBox, scene.platform.friction);
-  if (scene.ground.enabled) {
-    s.ground_shape = std::make_unique<GroundPlaneShape>();
-    Eigen::Isometry3d X_WGround = Eigen::Isometry3d::Identity();
-    X_WGround.translation() = Eigen::Vector3d(0, 0, scene.ground.height_m);
-    s.ground = s.MakeStatic(*s.ground_shape, X_WGround, scene.ground.friction);
-  }
-  if (scene.air.enabled) {
-    ValidateAirSettings(scene.air);
-    s.thrown_air = s.roles.thrown == SceneBody::kPeg ? PegAirBody(scene.peg) : RingAirBody(scene.ring, ring_options);
-  }
+  s.BuildBodies(settings);
 }
 
 PhysicsWorld::~PhysicsWorld() = default;
@@ -374,7 +510,15 @@ void PhysicsWorld::SetTimeStep(double time_step_s) {
 
 const SimulationSettings& PhysicsWorld::simulation() const { return impl_->scene.simulation; }
 const TossRoles& PhysicsWorld::roles() const { return impl_->roles; }
-const JointController& PhysicsWorld::controller() const { return *impl_->controller; }
+const RobotController& PhysicsWorld::controller() const { return *impl_->controller; }
+
+void PhysicsWorld::SetController(std::unique_ptr<RobotController> controller) {
+  if (!controller) throw InputError("no controller given");
+  Impl& s = *impl_;
+  for (auto& motor : s.motors) s.world->removeMultiBodyConstraint(motor.get());
+  s.motors.clear();
+  s.controller = std::move(controller);
+}
 
 void PhysicsWorld::SetCheckContactRows(bool check) {
   if (impl_->direct_solver) impl_->direct_solver->set_check_rows(check);
@@ -413,47 +557,47 @@ void PhysicsWorld::SetRobotPositions(const Eigen::VectorXd& q) {
 
 void PhysicsWorld::HoldArm(const Eigen::VectorXd& q) {
   if (q.size() != impl_->model.num_positions() || !q.allFinite()) throw InputError("hold positions must be finite");
-  impl_->controller->Hold(q);
+  impl_->Joint().Hold(q);
 }
 
 void PhysicsWorld::FollowTrajectory(JointTrajectory trajectory) {
-  impl_->controller->Follow(std::move(trajectory), time_s_, time_step_s());
+  impl_->Joint().Follow(std::move(trajectory), time_s_, time_step_s());
 }
 
-bool PhysicsWorld::following() const { return impl_->controller->following(time_s_); }
-Eigen::VectorXd PhysicsWorld::arm_reference_q() const { return impl_->controller->arm_reference_q(time_s_); }
+bool PhysicsWorld::following() const { return impl_->Joint().following(time_s_); }
+Eigen::VectorXd PhysicsWorld::arm_reference_q() const { return impl_->Joint().arm_reference_q(time_s_); }
 
 // --- Gripper ---
 
-bool PhysicsWorld::has_gripper() const { return impl_->gripper().has_value(); }
+bool PhysicsWorld::has_gripper() const { return impl_->gripper.has_value(); }
 
 double PhysicsWorld::gripper_width_m() const {
-  const auto& gripper = impl_->gripper();
+  const auto& gripper = impl_->gripper;
   return gripper ? gripper->width_m(impl_->robot->q()) : 0.0;
 }
 
 double PhysicsWorld::gripper_max_width_m() const {
-  return impl_->gripper() ? impl_->gripper()->max_width_m() : 0.0;
+  return impl_->gripper ? impl_->gripper->max_width_m() : 0.0;
 }
-double PhysicsWorld::gripper_min_width_m() const { return impl_->gripper() ? impl_->gripper()->min_width_m() : 0.0; }
-double PhysicsWorld::gripper_force_limit_N() const { return impl_->controller->gripper_force_limit_N(); }
-double PhysicsWorld::gripper_command_width_m() const { return impl_->controller->gripper_command_width_m(); }
+double PhysicsWorld::gripper_min_width_m() const { return impl_->gripper ? impl_->gripper->min_width_m() : 0.0; }
+double PhysicsWorld::gripper_force_limit_N() const { return impl_->Joint().gripper_force_limit_N(); }
+double PhysicsWorld::gripper_command_width_m() const { return impl_->Joint().gripper_command_width_m(); }
 
 double PhysicsWorld::gripper_force_N() const {
-  const auto& gripper = impl_->gripper();
+  const auto& gripper = impl_->gripper;
   if (!gripper) return 0.0;
   // Closing force: the efforts push each finger towards the centre (negative q).
   return -0.5 * (applied_efforts_(gripper->left) + applied_efforts_(gripper->right));
 }
 
-void PhysicsWorld::SetGripperForceLimit(double force_N) { impl_->controller->SetGripperForceLimit(force_N); }
-void PhysicsWorld::CommandGripperWidth(double width_m) { impl_->controller->CommandGripperWidth(width_m); }
+void PhysicsWorld::SetGripperForceLimit(double force_N) { impl_->Joint().SetGripperForceLimit(force_N); }
+void PhysicsWorld::CommandGripperWidth(double width_m) { impl_->Joint().CommandGripperWidth(width_m); }
 
 // --- Ideal grasp ---
 
 void PhysicsWorld::WeldThrownToLink(int link) {
   Impl& s = *impl_;
-  const std::string name = SceneBodyName(s.roles.thrown);
+  const std::string& name = s.roles.thrown.name();
   if (link < 0 || link >= static_cast<int>(s.model.links().size())) {
     throw InputError("no robot link " + std::to_string(link) + " to weld the " + name + " to");
   }
@@ -490,135 +634,67 @@ Eigen::Isometry3d PhysicsWorld::ThrownPoseInLink(int link) const {
   }
   // The link from the joint positions after the step, as the body's state is: Bullet's cached
   // link transforms are from the step's collision detection, one step behind.
-  return ComputeLinkPose(impl_->model, q(), link, impl_->scene.robot.X_WBase).inverse() * thrown_state().X_WB;
+  return ComputeLinkPose(impl_->model, q(), link, impl_->scene.robot.X_WBase).inverse() *
+         impl_->StateOf(impl_->Thrown()).X_WB;
 }
 
-// --- Ring and static bodies ---
+// --- Bodies ---
 
-RingState PhysicsWorld::ring_state() const {
-  RingState state;
-  const Eigen::Isometry3d X_WCm = ToEigen(impl_->ring->getWorldTransform());
-  state.X_WRing = X_WCm * Eigen::Translation3d(-impl_->p_RCm);
-  state.w_WRing = ToEigen(impl_->ring->getAngularVelocity());
-  // Velocity of the ring's centre, not of its centre of mass.
-  state.v_WRing = ToEigen(impl_->ring->getLinearVelocity()) +
-                  state.w_WRing.cross(Eigen::Vector3d(state.X_WRing.translation() - X_WCm.translation()));
-  return state;
+const std::vector<SceneBody>& PhysicsWorld::bodies() const { return impl_->body_ids; }
+
+SceneBody PhysicsWorld::FindBody(const std::string& name) const {
+  const SceneBody body(name);
+  impl_->RequireIndex(body);
+  return body;
 }
 
-void PhysicsWorld::SetRingState(const RingState& state) {
-  CheckFinite(state.X_WRing, "ring");
-  CheckVelocity(state.v_WRing, state.w_WRing, "ring");
-  if (impl_->roles.thrown != SceneBody::kRing && (!state.v_WRing.isZero(0.0) || !state.w_WRing.isZero(0.0))) {
-    throw InputError("the ring is static in game peg_into_ring: it cannot be given a velocity");
-  }
-  btRigidBody& ring = *impl_->ring;
-  const Eigen::Isometry3d X_WCm = state.X_WRing * Eigen::Translation3d(impl_->p_RCm);
-  const Eigen::Vector3d v_WCm =
-      state.v_WRing + state.w_WRing.cross(Eigen::Vector3d(X_WCm.translation() - state.X_WRing.translation()));
-  ring.setWorldTransform(ToBt(X_WCm));
-  ring.updateInertiaTensor();  // the solver's world inertia follows the new orientation
-  ring.setInterpolationWorldTransform(ring.getWorldTransform());
-  ring.setLinearVelocity(ToBt(v_WCm));
-  ring.setAngularVelocity(ToBt(state.w_WRing));
-  ring.setInterpolationLinearVelocity(ring.getLinearVelocity());
-  ring.setInterpolationAngularVelocity(ring.getAngularVelocity());
-  ring.clearForces();
-  impl_->world->updateSingleAabb(&ring);
+bool PhysicsWorld::is_free(const SceneBody& body) const { return impl_->Require(body).free; }
+
+BodyState PhysicsWorld::body_state(const SceneBody& body) const { return impl_->StateOf(impl_->Require(body)); }
+
+void PhysicsWorld::SetBodyState(const SceneBody& body, const BodyState& state) {
+  impl_->SetStateOf(impl_->Require(body), state);
 }
 
-void PhysicsWorld::SetRingPose(const Eigen::Isometry3d& X_WRing) {
-  RingState state = ring_state();
-  state.X_WRing = X_WRing;
-  SetRingState(state);
+void PhysicsWorld::SetBodyPose(const SceneBody& body, const Eigen::Isometry3d& X_WB) {
+  WorldBody& b = impl_->Require(body);
+  BodyState state = impl_->StateOf(b);
+  state.X_WB = X_WB;
+  impl_->SetStateOf(b, state);
 }
 
-void PhysicsWorld::SetPegPose(const Eigen::Isometry3d& X_WPeg) {
-  CheckFinite(X_WPeg, "peg");
-  if (impl_->roles.thrown == SceneBody::kPeg) {
-    SetThrownState(BodyState{X_WPeg, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
-    return;
-  }
-  impl_->peg->setWorldTransform(ToBt(X_WPeg));
-  impl_->world->updateSingleAabb(impl_->peg.get());
-}
-
-BodyState PhysicsWorld::thrown_state() const {
-  if (impl_->roles.thrown == SceneBody::kRing) {
-    const RingState ring = ring_state();
-    return BodyState{ring.X_WRing, ring.v_WRing, ring.w_WRing};
-  }
-  const btRigidBody& peg = *impl_->peg;
-  return BodyState{ToEigen(peg.getWorldTransform()), ToEigen(peg.getLinearVelocity()), ToEigen(peg.getAngularVelocity())};
-}
-
-void PhysicsWorld::SetThrownState(const BodyState& state) {
-  if (impl_->roles.thrown == SceneBody::kRing) {
-    SetRingState(RingState{state.X_WB, state.v_WB, state.w_WB});
-    return;
-  }
-  CheckFinite(state.X_WB, "peg");
-  CheckVelocity(state.v_WB, state.w_WB, "peg");
-  btRigidBody& peg = *impl_->peg;
-  peg.setWorldTransform(ToBt(state.X_WB));
-  peg.updateInertiaTensor();
-  peg.setInterpolationWorldTransform(peg.getWorldTransform());
-  peg.setLinearVelocity(ToBt(state.v_WB));
-  peg.setAngularVelocity(ToBt(state.w_WB));
-  peg.setInterpolationLinearVelocity(peg.getLinearVelocity());
-  peg.setInterpolationAngularVelocity(peg.getAngularVelocity());
-  peg.clearForces();
-  impl_->world->updateSingleAabb(&peg);
-}
-
-void PhysicsWorld::SetPlatformPose(const Eigen::Isometry3d& X_WPlatform) {
-  CheckFinite(X_WPlatform, "platform");
-  impl_->platform->setWorldTransform(ToBt(X_WPlatform));
-  impl_->world->updateSingleAabb(impl_->platform.get());
-}
-
-void PhysicsWorld::SetFriction(SceneBody body, double friction, std::optional<double> spinning_m,
+void PhysicsWorld::SetFriction(const SceneBody& body, double friction, std::optional<double> spinning_m,
                                std::optional<double> rolling_m) {
   for (const double value : {friction, spinning_m.value_or(0.0), rolling_m.value_or(0.0)}) {
     if (!std::isfinite(value) || value < 0) throw InputError("friction values must be finite and >= 0, got " + Fmt(value));
   }
   Impl& s = *impl_;
-  if (body == SceneBody::kRobot) {
+  if (s.RequireIndex(body) == kRobotIndex) {
     s.robot->SetFriction(friction, spinning_m.value_or(0.0), rolling_m.value_or(0.0));
     // Unless told otherwise, the pads keep the torsional friction of their contact line.
     if (!spinning_m && settings_.direct_contact_solver) s.SetPadSpinningFriction(friction);
     return;
   }
-  btCollisionObject* object = nullptr;
-  switch (body) {
-    case SceneBody::kRing: object = s.ring.get(); break;
-    case SceneBody::kPeg: object = s.peg.get(); break;
-    case SceneBody::kPlatform: object = s.platform.get(); break;
-    case SceneBody::kGround: object = s.ground.get(); break;
-    case SceneBody::kRobot: break;
-  }
-  if (!object) throw InputError("the scene has no ground (ground.enabled is false)");
-  object->setFriction(friction);
-  if (spinning_m) object->setSpinningFriction(*spinning_m);
-  if (rolling_m) object->setRollingFriction(*rolling_m);
+  btCollisionObject& object = *s.Require(body).rigid;
+  object.setFriction(friction);
+  if (spinning_m) object.setSpinningFriction(*spinning_m);
+  if (rolling_m) object.setRollingFriction(*rolling_m);
 }
 
 ContactCoefficients PhysicsWorld::pad_coefficients() const {
   const Impl& s = *impl_;
-  if (!s.gripper()) throw InputError("the robot has no gripper");
-  const btMultiBodyLinkCollider* collider = s.robot->multibody().getLink(s.gripper()->left).m_collider;
+  if (!s.gripper) throw InputError("the robot has no gripper");
+  const btMultiBodyLinkCollider* collider = s.robot->multibody().getLink(s.gripper->left).m_collider;
   if (!collider) throw InputError("the gripper's finger has no collider");
   return {collider->getFriction(), collider->getSpinningFriction()};
 }
 
-ContactCoefficients PhysicsWorld::thrown_coefficients() const {
-  const Impl& s = *impl_;
-  const btCollisionObject* object = s.roles.thrown == SceneBody::kPeg ? static_cast<const btCollisionObject*>(s.peg.get())
-                                                                : static_cast<const btCollisionObject*>(s.ring.get());
-  return {object->getFriction(), object->getSpinningFriction()};
+ContactCoefficients PhysicsWorld::coefficients(const SceneBody& body) const {
+  const btCollisionObject& object = *impl_->Require(body).rigid;
+  return {object.getFriction(), object.getSpinningFriction()};
 }
 
-double PhysicsWorld::gripper_pad_width_m() const { return impl_->gripper() ? impl_->gripper()->pad_width_m : 0.0; }
+double PhysicsWorld::gripper_pad_width_m() const { return impl_->gripper ? impl_->gripper->pad_width_m : 0.0; }
 
 // Calls visit(manifold, a, b) for every contact manifold between two of the scene's bodies, in
 // the dispatcher's (deterministic) order, until visit returns false.
@@ -627,24 +703,25 @@ void ForEachSceneManifold(const PhysicsWorld::Impl& s, Visit visit) {
   btDispatcher* dispatcher = s.world->getDispatcher();
   for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
     const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
-    const auto a = s.BodyOf(manifold->getBody0());
-    const auto b = s.BodyOf(manifold->getBody1());
+    const auto a = s.IndexOf(manifold->getBody0());
+    const auto b = s.IndexOf(manifold->getBody1());
     if (a && b && !visit(*manifold, *a, *b)) return;
   }
 }
 
-std::vector<ContactReport> PhysicsWorld::Contacts(std::optional<SceneBody> body) const {
+std::vector<ContactReport> PhysicsWorld::Contacts(const std::optional<SceneBody>& body) const {
   const Impl& s = *impl_;
+  const std::optional<int> only = body ? std::optional<int>(s.RequireIndex(*body)) : std::nullopt;
   std::vector<ContactReport> reports;
   const double h = time_step_s();
-  ForEachSceneManifold(s, [&](const btPersistentManifold& manifold, SceneBody a, SceneBody b) {
-    if (body && a != *body && b != *body) return true;
+  ForEachSceneManifold(s, [&](const btPersistentManifold& manifold, int a, int b) {
+    if (only && a != *only && b != *only) return true;
     for (int p = 0; p < manifold.getNumContacts(); ++p) {
       const btManifoldPoint& point = manifold.getContactPoint(p);
       ContactReport report;
-      report.body_a = SceneBodyName(a);
+      report.body_a = s.IdOf(a).name();
       report.link_a = s.LinkName(manifold.getBody0());
-      report.body_b = SceneBodyName(b);
+      report.body_b = s.IdOf(b).name();
       report.link_b = s.LinkName(manifold.getBody1());
       report.p_W = 0.5 * (ToEigen(point.getPositionWorldOnA()) + ToEigen(point.getPositionWorldOnB()));
       report.normal_W = ToEigen(point.m_normalWorldOnB);
@@ -661,10 +738,13 @@ std::vector<ContactReport> PhysicsWorld::Contacts(std::optional<SceneBody> body)
   return reports;
 }
 
-bool PhysicsWorld::Touches(SceneBody first, SceneBody second) const {
+bool PhysicsWorld::Touches(const SceneBody& first_body, const SceneBody& second_body) const {
+  // A body the world does not have (the ground when disabled) touches nothing.
+  const auto first = impl_->IndexOf(first_body), second = impl_->IndexOf(second_body);
+  if (!first || !second) return false;
   bool touches = false;
-  ForEachSceneManifold(*impl_, [&](const btPersistentManifold& manifold, SceneBody a, SceneBody b) {
-    const bool pair = (a == first && b == second) || (b == first && a == second);
+  ForEachSceneManifold(*impl_, [&](const btPersistentManifold& manifold, int a, int b) {
+    const bool pair = (a == *first && b == *second) || (b == *first && a == *second);
     for (int p = 0; pair && p < manifold.getNumContacts(); ++p) {
       touches = touches || manifold.getContactPoint(p).getDistance() <= kTouchDistance_m;
     }
@@ -681,30 +761,47 @@ void PhysicsWorld::Step(int steps) {
   const RobotModel& model = s.model;
   const int n = model.num_positions();
   const double h = time_step_s();
+  std::vector<BodyState> free_before;
+  std::vector<Impl::FreeTurn> turns;
   for (int i = 0; i < steps; ++i) {
     const Eigen::VectorXd q = s.robot->q();
     const Eigen::VectorXd qd = s.robot->qd();
-    const BodyState thrown_before = thrown_state();
+    free_before.clear();
+    for (const WorldBody& body : s.bodies) {
+      if (body.free) free_before.push_back(s.StateOf(body));
+    }
     const Eigen::VectorXd& tau = s.controller->Efforts(q, qd, time_s_, h);
-    for (auto& motor : s.motors) {
-      const int k = motor->getLinkA();
-      motor->setPositionTarget(s.controller->q_reference()(k), kMotorPositionGain);
-      motor->setVelocityTarget(s.controller->qd_reference()(k), kMotorVelocityGain);
+    if (!s.motors.empty()) {
+      const JointController& joint = s.Joint();
+      for (auto& motor : s.motors) {
+        const int k = motor->getLinkA();
+        motor->setPositionTarget(joint.q_reference()(k), kMotorPositionGain);
+        motor->setVelocityTarget(joint.qd_reference()(k), kMotorVelocityGain);
+      }
+    }
+    if (tau.size() != n || !tau.allFinite()) {
+      throw SimulationError("the robot's controller gave " + std::to_string(tau.size()) +
+                            " efforts, not one finite value per joint (" + std::to_string(n) + ")");
     }
     s.robot->AddJointEfforts(tau);
     // The air acts on the thrown body flying or held (a force like gravity; the grasp carries it).
     // Before the free turn, which overwrites ω; stepSimulation clears the forces after the step.
     if (s.thrown_air) ApplyAirWrench(s.ThrownBody(), s.scene.air, *s.thrown_air, s.scene.gravity_W);
-    std::optional<Impl::FreeTurn> free_turn;
-    if (!s.weld) free_turn = s.StartFreeTurn(thrown_before.X_WB.rotation(), h);
+    turns.clear();
+    std::size_t k_free = 0;
+    for (std::size_t b = 0; b < s.bodies.size(); ++b) {
+      if (!s.bodies[b].free) continue;
+      const Eigen::Matrix3d R_before = free_before[k_free++].X_WB.rotation();
+      if (s.weld && static_cast<int>(b) == s.thrown) continue;  // the weld carries it
+      turns.push_back(Impl::StartFreeTurn(*s.bodies[b].rigid, R_before, h));
+    }
     s.world->stepSimulation(h, 0, h);
-    if (free_turn) s.FinishFreeTurn(*free_turn, h);
+    for (const Impl::FreeTurn& turn : turns) s.FinishFreeTurn(turn, h);
 
     // Blow-up check: restore the state before this step and say which body failed.
     std::string failure;
     const Eigen::VectorXd q_after = s.robot->q();
     const Eigen::VectorXd qd_after = s.robot->qd();
-    const BodyState thrown_after = thrown_state();
     if (!q_after.allFinite() || !qd_after.allFinite() || qd_after.cwiseAbs().maxCoeff() > kMaxJointSpeed) {
       int worst = 0;
       for (int k = 0; k < n; ++k) {
@@ -715,21 +812,30 @@ void PhysicsWorld::Step(int steps) {
       }
       failure = "robot joint " + model.joints()[model.movable_joints()[worst]].name + " velocity " +
                 Fmt(qd_after(worst)) + " exceeds " + Fmt(kMaxJointSpeed);
-    } else if (!thrown_after.X_WB.matrix().allFinite() || !thrown_after.v_WB.allFinite() ||
-               !thrown_after.w_WB.allFinite() || thrown_after.v_WB.norm() > kMaxSpeed_mps ||
-               thrown_after.w_WB.norm() > kMaxAngularSpeed_radps ||
-               thrown_after.X_WB.translation().norm() > kMaxDistance_m) {
-      failure = std::string(SceneBodyName(s.roles.thrown)) + " speed " + Fmt(thrown_after.v_WB.norm()) + " m/s at " +
-                Fmt(thrown_after.X_WB.translation().norm()) + " m from the origin";
-      if (thrown_after.w_WB.norm() > kMaxAngularSpeed_radps) {
-        failure += " spinning at " + Fmt(thrown_after.w_WB.norm()) + " rad/s";
+    }
+    // The thrown body first: its failure is the one reported.
+    for (int c = -1; c < static_cast<int>(s.bodies.size()) && failure.empty(); ++c) {
+      if (c == s.thrown) continue;
+      const WorldBody* body = c < 0 ? &s.Thrown() : &s.bodies[static_cast<std::size_t>(c)];
+      if (!body->free) continue;
+      const BodyState after = s.StateOf(*body);
+      if (after.X_WB.matrix().allFinite() && after.v_WB.allFinite() && after.w_WB.allFinite() &&
+          after.v_WB.norm() <= kMaxSpeed_mps && after.w_WB.norm() <= kMaxAngularSpeed_radps &&
+          after.X_WB.translation().norm() <= kMaxDistance_m) {
+        continue;
       }
+      failure = body->id.name() + " speed " + Fmt(after.v_WB.norm()) + " m/s at " +
+                Fmt(after.X_WB.translation().norm()) + " m from the origin";
+      if (after.w_WB.norm() > kMaxAngularSpeed_radps) failure += " spinning at " + Fmt(after.w_WB.norm()) + " rad/s";
       failure += " is absurd (limits " + Fmt(kMaxSpeed_mps) + " m/s, " + Fmt(kMaxDistance_m) + " m, " +
                  Fmt(kMaxAngularSpeed_radps) + " rad/s)";
     }
     if (!failure.empty()) {
       s.robot->SetState(q, qd);
-      SetThrownState(thrown_before);
+      k_free = 0;
+      for (WorldBody& body : s.bodies) {
+        if (body.free) s.SetStateOf(body, free_before[k_free++]);
+      }
       throw SimulationError("simulation blew up at t = " + Fmt(time_s_ + h) + " s: " + failure +
                             "; stopped, state kept at t = " + Fmt(time_s_) + " s");
     }
@@ -743,7 +849,7 @@ void PhysicsWorld::Step(int steps) {
       held.X_WB = X_WL * s.X_LWelded;
       held.v_WB = V.head<3>();
       held.w_WB = V.tail<3>();
-      SetThrownState(held);
+      s.SetStateOf(s.Thrown(), held);
     }
     applied_efforts_ = tau;
     time_s_ += h;

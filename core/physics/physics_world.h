@@ -1,12 +1,14 @@
 #pragma once
-// The physical scene in Bullet (double precision): the robot as a btMultiBody driven by a joint
-// controller, the ring as a rigid torus of capsule segments, the peg (a cylinder), the platform
-// (static box) and the ground (a large static box). The scene's game decides which object is the
-// thrown one, a free body (TossRoles): the ring (ring_over_peg; the peg is static) or the peg
-// (peg_into_ring; the ring is static). A JointController supplies the robot's joint efforts each
-// step. One internal step of the scene's fixed time step (Scene::simulation) per Step(); the same
-// settings and commands give the same numbers every run (deterministic overlapping pairs,
-// everything rebuilt on construction). The world keeps its own copy of the robot model.
+// The physical scene in Bullet (double precision): the robot as a btMultiBody driven by a
+// controller, and named bodies built from the scene: the ring (a rigid torus of capsule
+// segments), the peg (a cylinder), the platform (a box), the ground (a plane) and the scene's
+// objects (boxes, cylinders, spheres; scene key `objects`), each static or free. The task's roles
+// (TossRoles, from the scene's game) say which body is thrown, a free body, and which is its
+// static target. A RobotController supplies the robot's joint efforts each step (by default the
+// JointController the world builds from its settings). One internal step of the scene's fixed time
+// step (Scene::simulation) per Step(); the same settings and commands give the same numbers every
+// run (deterministic overlapping pairs, everything rebuilt on construction). The world keeps its
+// own copy of the robot model.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -18,6 +20,7 @@
 #include "core/errors.h"
 #include "core/model/robot_model.h"
 #include "core/physics/joint_controller.h"
+#include "core/physics/robot_controller.h"
 #include "core/physics/scene_body.h"
 #include "core/physics/toss_roles.h"
 #include "core/scene/scene.h"
@@ -57,14 +60,9 @@ struct PhysicsSettings {
   double finger_damping_Ns_per_m = 40.0;
 };
 
-struct RingState {
-  Eigen::Isometry3d X_WRing = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d v_WRing = Eigen::Vector3d::Zero();  // m/s, of the ring's centre
-  Eigen::Vector3d w_WRing = Eigen::Vector3d::Zero();  // rad/s
-};
-
-// A free body's state: the pose of its frame B, the velocity of B's origin, its angular velocity.
-// The ring's B is its frame (centre, z along the axis); the peg's is its centre of mass.
+// A body's state: the pose of its frame B, the velocity of B's origin, its angular velocity (a
+// static body's are 0). The ring's B is its frame (centre, z along the axis); every other body's
+// is its centre (its centre of mass), the ground's a point of its plane.
 struct BodyState {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();  // m/s
@@ -125,7 +123,11 @@ class PhysicsWorld {
   Eigen::VectorXd qd() const;
   // Joint efforts applied during the last step (N·m or N): controller output, after clamping.
   const Eigen::VectorXd& applied_efforts() const { return applied_efforts_; }
-  const JointController& controller() const;
+  // The controller supplying the efforts. SetController puts another in; the world's joint motors
+  // (control motors) are then removed, and the commands below that need the joint controller
+  // (hold, follow, the gripper's) throw InputError.
+  const RobotController& controller() const;
+  void SetController(std::unique_ptr<RobotController> controller);
   // Teleports the robot to q at rest and holds it there.
   void SetRobotPositions(const Eigen::VectorXd& q);
   // Holds the arm joints at q (the fingers keep their own command).
@@ -152,19 +154,20 @@ class PhysicsWorld {
   void CloseGripper() { CommandGripperWidth(gripper_min_width_m()); }
   double gripper_command_width_m() const;
 
-  // --- Ring ---
-  RingState ring_state() const;
-  // Throws InputError when not finite, or for a velocity on the static ring (peg_into_ring).
-  void SetRingState(const RingState& state);
-  void SetRingPose(const Eigen::Isometry3d& X_WRing);
-  void SetPegPose(const Eigen::Isometry3d& X_WPeg);  // a free peg is also stopped
-  void SetPlatformPose(const Eigen::Isometry3d& X_WPlatform);
-
-  // --- The thrown object: the ring (ring_over_peg) or the peg (peg_into_ring) ---
-  SceneBody thrown_body() const { return roles().thrown; }
+  // --- Bodies: the ring, peg, platform, ground (unless disabled) and the scene's objects ---
+  // In the order built (the robot is not among them).
+  const std::vector<SceneBody>& bodies() const;
+  // The body of that name; throws InputError naming the world's bodies (the robot too) otherwise.
+  SceneBody FindBody(const std::string& name) const;
+  bool is_free(const SceneBody& body) const;  // throws InputError for the robot or an unknown body
+  // The thrown body (a free body) and its target, by the scene's game.
   const TossRoles& roles() const;
-  BodyState thrown_state() const;
-  void SetThrownState(const BodyState& state);  // throws InputError when not finite
+  // Throws InputError for the robot or an unknown body.
+  BodyState body_state(const SceneBody& body) const;
+  // Throws InputError when not finite or out of the world, or for a velocity on a static body.
+  void SetBodyState(const SceneBody& body, const BodyState& state);
+  // Moves the body's frame B there; a free body keeps its velocity (of B's origin, and ω).
+  void SetBodyPose(const SceneBody& body, const Eigen::Isometry3d& X_WB);
 
   // --- Ideal grasp: the thrown object welded to a robot link (a rigid constraint) until released ---
   // Welds it where it is now to URDF link `link`. Throws InputError for a bad link or when
@@ -178,16 +181,16 @@ class PhysicsWorld {
   // --- Contact and friction ---
   // Sliding friction coefficient, spinning and rolling friction (lengths, m; Bullet's convention).
   // Bullet multiplies the two bodies' coefficients. Throws InputError for negative values.
-  void SetFriction(SceneBody body, double friction, std::optional<double> spinning_m, std::optional<double> rolling_m);
-  // Contact points of the last step, optionally only those touching `body`; ordered by body names.
-  std::vector<ContactReport> Contacts(std::optional<SceneBody> body = std::nullopt) const;
+  void SetFriction(const SceneBody& body, double friction, std::optional<double> spinning_m, std::optional<double> rolling_m);
+  // Contact points of the last step, optionally only those touching `body`, in the dispatcher's order.
+  std::vector<ContactReport> Contacts(const std::optional<SceneBody>& body = std::nullopt) const;
   // Whether two bodies touched during the last step; a shorthand for the thrown object.
-  bool ThrownTouches(SceneBody body) const { return Touches(thrown_body(), body); }
-  bool Touches(SceneBody a, SceneBody b) const;
-  // What the contacts of the grasp use now: a finger pad's coefficients (both pads have the same)
-  // and the thrown object's. The first throws InputError without a gripper.
+  bool ThrownTouches(const SceneBody& body) const { return Touches(roles().thrown, body); }
+  bool Touches(const SceneBody& a, const SceneBody& b) const;
+  // What the contacts use now: a finger pad's coefficients (both pads have the same; InputError
+  // without a gripper) and a body's (InputError for the robot or an unknown body).
   ContactCoefficients pad_coefficients() const;
-  ContactCoefficients thrown_coefficients() const;
+  ContactCoefficients coefficients(const SceneBody& body) const;
   // The pad face's width across the finger (the length of the pad's contact line with the ring's
   // tube, from which the pads' default torsional friction is set). 0 without a gripper.
   double gripper_pad_width_m() const;

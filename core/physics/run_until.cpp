@@ -12,10 +12,6 @@ const char* StopConditionName(StopCondition condition) {
   return condition == StopCondition::kRest ? "rest" : "landed";
 }
 
-bool RingIsSlow(const RingState& ring, const RestCriteria& criteria) {
-  return ring.v_WRing.norm() < criteria.max_speed_mps && ring.w_WRing.norm() < criteria.max_angular_speed_rad_s;
-}
-
 bool BodyIsSlow(const BodyState& body, const RestCriteria& criteria) {
   return body.v_WB.norm() < criteria.max_speed_mps && body.w_WB.norm() < criteria.max_angular_speed_rad_s;
 }
@@ -56,7 +52,7 @@ RunResult RunUntil(PhysicsWorld& world, StopCondition condition, double timeout_
     world.Step();
     ++result.steps;
     if (condition == StopCondition::kRest) {
-      slow_steps = BodyIsSlow(world.thrown_state(), criteria) ? slow_steps + 1 : 0;
+      slow_steps = BodyIsSlow(world.body_state(world.roles().thrown), criteria) ? slow_steps + 1 : 0;
       if (slow_steps >= hold_steps) {
         result.reached = true;
         break;
@@ -64,7 +60,7 @@ RunResult RunUntil(PhysicsWorld& world, StopCondition condition, double timeout_
       continue;
     }
     bool touches_support = false;
-    for (const SceneBody body : supports) touches_support = touches_support || world.ThrownTouches(body);
+    for (const SceneBody& body : supports) touches_support = touches_support || world.ThrownTouches(body);
     const bool touches_robot = world.ThrownTouches(SceneBody::kRobot);
     if (!touches_support && !touches_robot) flew_free = true;
     if (flew_free && touches_support && !touches_robot) {

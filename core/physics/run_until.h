@@ -21,7 +21,6 @@ struct RestCriteria {
   double hold_s = 0.2;
 };
 
-bool RingIsSlow(const RingState& ring, const RestCriteria& criteria);
 bool BodyIsSlow(const BodyState& body, const RestCriteria& criteria);
 
 // The most steps one command may ask for (at the default 1 ms, 2.8 hours of simulated time).

@@ -10,4 +10,8 @@ TossRoles RolesOf(Game game) {
   return {};
 }
 
+AirBody ThrownAirBody(const Scene& scene, const TossRoles& roles, const RingShapeOptions& ring_options) {
+  return roles.thrown == SceneBody::kPeg ? PegAirBody(scene.peg) : RingAirBody(scene.ring, ring_options);
+}
+
 }  // namespace ringtoss

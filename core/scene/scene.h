@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/scene/air_settings.h"
+#include "core/scene/scene_object.h"
 #include "core/scene/simulation_settings.h"
 
 namespace ringtoss {
@@ -101,6 +102,7 @@ struct Scene {
   // Planning: the smallest distance the robot may come to the scene, itself or the held object (m).
   double min_clearance_m = 0.01;
   AirSettings air;  // off unless the scene has an `air:` section (core/scene/air_settings.h)
+  std::vector<ObjectSpec> objects;  // extra static or free bodies (scene key `objects`), names unique
 };
 
 // The time step's bounds (s), the same for scene files, `set timestep`, the world and the

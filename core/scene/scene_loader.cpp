@@ -62,7 +62,7 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 // Known keys of each map, in the order the docs list them.
 const std::vector<std::string> kTopKeys = {"robot",  "ring",    "platform", "peg",
-                                           "ground", "gravity", "time_step", "game", "planning", "air"};
+                                           "ground", "gravity", "time_step", "game", "planning", "air", "objects"};
 const std::vector<std::string> kRobotKeys = {"urdf",          "base", "initial_positions", "initial_positions_deg",
                                              "acceleration_limits", "gripper_force_limit", "tool_frame",
                                              "allowed_collisions", "arm", "gripper", "throw_joints", "elbow_joint"};
@@ -75,6 +75,7 @@ const std::vector<std::string> kPegKeys = {"radius", "length", "mass", "friction
 const std::vector<std::string> kGroundKeys = {"enabled", "height", "friction"};
 const std::vector<std::string> kPlanningKeys = {"min_clearance"};
 const std::vector<std::string> kPoseKeys = {"xyz", "rpy", "rpy_deg"};
+const std::vector<std::string> kObjectKeys = {"name", "shape", "size", "radius", "length", "mass", "friction", "pose"};
 const std::vector<std::string> kAirKeys = {"enabled", "density", "viscosity", "model", "coefficients"};
 const std::vector<std::string> kAirCoefficientKeys = {"blunt_drag", "slender_drag", "angular_drag", "kutta_lift",
                                                       "magnus_lift"};
@@ -550,6 +551,83 @@ class SceneParser {
     }
   }
 
+  // `objects:` a list of extra bodies, each a map (kObjectKeys). The dimensions a shape takes are
+  // required, the others refused; names are single words, unique, and not the scene's own bodies'.
+  void ParseObjects(const Map& map, std::vector<ObjectSpec>& objects) const {
+    const auto entry = map.Find("objects");
+    if (!entry) return;
+    if (!entry->value.IsSequence()) {
+      Fail(entry->line, entry->path + " must be a list of objects (maps with name, shape, pose, ...), got " +
+                            Describe(entry->value));
+    }
+    std::unordered_map<std::string, int> name_lines;
+    for (std::size_t i = 0; i < entry->value.size(); ++i) {
+      const YAML::Node item = entry->value[i];
+      const Entry self{entry->path + "[" + std::to_string(i) + "]", LineOf(item, entry->line), item};
+      const Map m(*this, self, kObjectKeys);
+      ObjectSpec object;
+      const Entry name = m.Require("name");
+      object.name = String(name);
+      const bool word = std::all_of(object.name.begin(), object.name.end(), [](unsigned char c) {
+        return std::isalnum(c) || c == '_' || c == '-';
+      });
+      if (!word) {
+        Fail(name.line, name.path + " must be one word of letters, digits, '_' or '-', got " + Describe(name.value));
+      }
+      for (const char* reserved : kReservedBodyNames) {
+        if (object.name == reserved) {
+          Fail(name.line, name.path + " " + object.name + " is the name of the scene's own " + reserved +
+                              "; give the object another name");
+        }
+      }
+      if (const auto seen = name_lines.find(object.name); seen != name_lines.end()) {
+        Fail(name.line, name.path + " " + object.name + " is given twice (also on line " +
+                            std::to_string(seen->second) + ")");
+      }
+      name_lines.emplace(object.name, name.line);
+      const Entry shape = m.Require("shape");
+      const std::string shape_name = shape.value.IsScalar() ? shape.value.Scalar() : "";
+      std::vector<std::string> dimensions;
+      if (shape_name == "box") {
+        object.shape.type = ShapeType::kBox;
+        dimensions = {"size"};
+      } else if (shape_name == "cylinder") {
+        object.shape.type = ShapeType::kCylinder;
+        dimensions = {"radius", "length"};
+      } else if (shape_name == "sphere") {
+        object.shape.type = ShapeType::kSphere;
+        dimensions = {"radius"};
+      } else {
+        Fail(shape.line, shape.path + " must be one of box, cylinder, sphere, got " + Describe(shape.value));
+      }
+      for (const char* key : {"size", "radius", "length"}) {
+        const auto given = m.Find(key);
+        const bool used = std::find(dimensions.begin(), dimensions.end(), key) != dimensions.end();
+        if (given && !used) {
+          Fail(given->line, given->path + " is not a dimension of a " + shape_name + " (it takes " + Join(dimensions) +
+                                "); remove it");
+        }
+        if (!used) continue;
+        const Entry e = m.Require(key);
+        if (std::string(key) == "size") {
+          object.shape.box_size_m = Vector3(e, "sizes");
+          for (int k = 0; k < 3; ++k) {
+            if (!(object.shape.box_size_m[k] > 0.0)) {
+              const YAML::Node element = e.value[static_cast<std::size_t>(k)];
+              Fail(LineOf(element, e.line), e.path + "[" + std::to_string(k) + "] must be > 0, got " + element.Scalar());
+            }
+          }
+        } else {
+          (std::string(key) == "radius" ? object.shape.radius_m : object.shape.length_m) = Positive(e);
+        }
+      }
+      if (auto e = m.Find("mass")) object.mass_kg = NonNegative(*e);
+      if (auto e = m.Find("friction")) object.friction = NonNegative(*e);
+      object.X_WObject = Pose(m.Require("pose"));
+      objects.push_back(std::move(object));
+    }
+  }
+
   // An `air:` section turns the air on (unless enabled: false); the checks are AirSettings' own,
   // reported at the offending key's line. Returns the section's line (0 without one).
   int ParseAir(const Map& map, AirSettings& air) const {
@@ -839,6 +917,7 @@ LoadedScene SceneParser::Parse(std::string_view text) {
     }
   }
   const int air_line = ParseAir(top, scene.air);
+  ParseObjects(top, scene.objects);
   RobotModel robot = LoadRobot(robot_input, scene);
   LoadedScene loaded{std::move(scene), std::move(robot), {}};
   if (auto warning = BuoyancyWarning(loaded.scene)) {

@@ -219,8 +219,8 @@ MujocoWorld::~MujocoWorld() {
 void MujocoWorld::Reset(const Eigen::VectorXd& q) {
   mj_resetData(model_, data_);
   for (int k = 0; k < q.size(); ++k) data_->qpos[qpos_adr_[k]] = q(k);
-  RingState ring;
-  ring.X_WRing = scene_.ring.X_WRing;
+  BodyState ring;
+  ring.X_WB = scene_.ring.X_WRing;
   SetRingState(ring);
   hold_q_ = q;
   trajectory_.reset();
@@ -299,25 +299,25 @@ double MujocoWorld::gripper_width_m() const {
   return closed_gap_m_ + data_->qpos[qpos_adr_[finger_left_]] + data_->qpos[qpos_adr_[finger_right_]];
 }
 
-RingState MujocoWorld::ring_state() const {
+BodyState MujocoWorld::ring_state() const {
   const mjtNum* p = data_->qpos + ring_qpos_;
   const mjtNum* v = data_->qvel + ring_dof_;
-  RingState state;
-  state.X_WRing.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-  state.X_WRing.linear() = Eigen::Quaterniond(p[3], p[4], p[5], p[6]).normalized().toRotationMatrix();
-  state.v_WRing = Eigen::Vector3d(v[0], v[1], v[2]);                           // of the body origin, in W
-  state.w_WRing = state.X_WRing.linear() * Eigen::Vector3d(v[3], v[4], v[5]);  // MuJoCo: in the body frame
+  BodyState state;
+  state.X_WB.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  state.X_WB.linear() = Eigen::Quaterniond(p[3], p[4], p[5], p[6]).normalized().toRotationMatrix();
+  state.v_WB = Eigen::Vector3d(v[0], v[1], v[2]);                           // of the body origin, in W
+  state.w_WB = state.X_WB.linear() * Eigen::Vector3d(v[3], v[4], v[5]);  // MuJoCo: in the body frame
   return state;
 }
 
-void MujocoWorld::SetRingState(const RingState& state) {
+void MujocoWorld::SetRingState(const BodyState& state) {
   mjtNum* p = data_->qpos + ring_qpos_;
   mjtNum* v = data_->qvel + ring_dof_;
-  const Eigen::Quaterniond quat(state.X_WRing.rotation());
-  const Eigen::Vector3d t = state.X_WRing.translation();
-  const Eigen::Vector3d w_R = state.X_WRing.rotation().transpose() * state.w_WRing;
+  const Eigen::Quaterniond quat(state.X_WB.rotation());
+  const Eigen::Vector3d t = state.X_WB.translation();
+  const Eigen::Vector3d w_R = state.X_WB.rotation().transpose() * state.w_WB;
   const double values_p[7] = {t.x(), t.y(), t.z(), quat.w(), quat.x(), quat.y(), quat.z()};
-  const double values_v[6] = {state.v_WRing.x(), state.v_WRing.y(), state.v_WRing.z(), w_R.x(), w_R.y(), w_R.z()};
+  const double values_v[6] = {state.v_WB.x(), state.v_WB.y(), state.v_WB.z(), w_R.x(), w_R.y(), w_R.z()};
   std::copy(values_p, values_p + 7, p);
   std::copy(values_v, values_v + 6, v);
   for (int i = 0; i < 6; ++i) data_->qacc_warmstart[ring_dof_ + i] = 0.0;

@@ -82,8 +82,8 @@ class MujocoWorld {
   void CommandGripperWidth(double width_m) { gripper_command_width_m_ = width_m; }
   void CloseGripper() { gripper_command_width_m_ = closed_gap_m_; }
 
-  RingState ring_state() const;
-  void SetRingState(const RingState& state);
+  BodyState ring_state() const;
+  void SetRingState(const BodyState& state);
 
   // Whether a contact of the current state, closer than 1e-4 m, joins the ring and `body`.
   bool RingTouches(SceneBody body) const;

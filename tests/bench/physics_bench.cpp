@@ -107,8 +107,8 @@ class Sim {
   virtual void ResetRobot(const VectorXd& q) = 0;  // teleport at rest, hold there
   virtual VectorXd q() const = 0;
   virtual VectorXd arm_reference_q() const = 0;
-  virtual RingState ring_state() const = 0;
-  virtual void SetRingState(const RingState& state) = 0;
+  virtual BodyState ring_state() const = 0;
+  virtual void SetRingState(const BodyState& state) = 0;
   virtual Isometry3d HandPose() const = 0;
   virtual void CloseGripper() = 0;
   virtual double gripper_force_N() const = 0;
@@ -133,8 +133,8 @@ class BulletSim : public Sim {
   void ResetRobot(const VectorXd& q) override { world_->SetRobotPositions(q); }
   VectorXd q() const override { return world_->q(); }
   VectorXd arm_reference_q() const override { return world_->arm_reference_q(); }
-  RingState ring_state() const override { return world_->ring_state(); }
-  void SetRingState(const RingState& state) override { world_->SetRingState(state); }
+  BodyState ring_state() const override { return world_->body_state(SceneBody::kRing); }
+  void SetRingState(const BodyState& state) override { world_->SetBodyState(SceneBody::kRing, state); }
   Isometry3d HandPose() const override { return world_->LinkPose(hand_); }
   void CloseGripper() override { world_->CloseGripper(); }
   double gripper_force_N() const override { return world_->gripper_force_N(); }
@@ -180,14 +180,14 @@ class MujocoSim : public Sim {
   }
   void Step(int steps) override { world_->Step(steps); }
   void ResetRobot(const VectorXd& q) override {
-    const RingState ring = world_->ring_state();
+    const BodyState ring = world_->ring_state();
     world_->Reset(q);
     world_->SetRingState(ring);
   }
   VectorXd q() const override { return world_->q(); }
   VectorXd arm_reference_q() const override { return world_->arm_reference_q(); }
-  RingState ring_state() const override { return world_->ring_state(); }
-  void SetRingState(const RingState& state) override { world_->SetRingState(state); }
+  BodyState ring_state() const override { return world_->ring_state(); }
+  void SetRingState(const BodyState& state) override { world_->SetRingState(state); }
   Isometry3d HandPose() const override { return world_->LinkPose("wsg_body"); }
   void CloseGripper() override { world_->CloseGripper(); }
   double gripper_force_N() const override { return world_->gripper_force_N(); }
@@ -268,7 +268,7 @@ double AngleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
 }
 
 // The ring in the hand (wsg_body) frame.
-Isometry3d RingInHand(const Sim& sim) { return sim.HandPose().inverse() * sim.ring_state().X_WRing; }
+Isometry3d RingInHand(const Sim& sim) { return sim.HandPose().inverse() * sim.body_state(SceneBody::kRing).X_WB; }
 
 // How far the ring has moved in the hand (largest values seen): its centre (mm), the pinched
 // point of its tube (the tube centre between the pads, (R, 0, 0) in the ring frame; mm) and its
@@ -300,10 +300,10 @@ struct Slip {
 // The ring placed between the open pads, the gripper closed on it (untimed).
 void Grasp(Sim& sim, const Setup& setup) {
   const VectorXd q = setup.GraspPose();
-  RingState ring;
+  BodyState ring;
   ring.X_WRing =
       RingPoseBetweenPads(setup.state.robot(), q, setup.state.scene().robot.X_WBase, setup.state.scene().ring);
-  sim.SetRingState(ring);
+  sim.SetBodyState(SceneBody::kRing, ring);
   sim.CloseGripper();
   sim.Step(kCloseSteps);
 }
@@ -513,7 +513,7 @@ ScenarioResult RunHold() {
   }
   TimeRounds(result, sims, kHoldSteps, nullptr, [&](int e, Sim& sim) {
     result.engines[e].slip.Update(before[e], RingInHand(sim), R);
-    result.engines[e].X_end = sim.ring_state().X_WRing;
+    result.engines[e].X_end = sim.body_state(SceneBody::kRing).X_WB;
   });
   for (int e = 0; e < 3; ++e) {
     if (!sims[e]) continue;
@@ -542,19 +542,19 @@ ScenarioResult RunFlight() {
   result.name = "flight";
   const VectorXd q0 = setup.state.q();
   auto sims = MakeSims(setup, q0, result);
-  RingState start;
-  start.X_WRing = Isometry3d(Eigen::AngleAxisd(0.3, Vector3d(1, 1, 0).normalized()));
-  start.X_WRing.translation() = Vector3d(0.5, -1.0, 3.0);  // clear of the robot
+  BodyState start;
+  start.X_WB = Isometry3d(Eigen::AngleAxisd(0.3, Vector3d(1, 1, 0).normalized()));
+  start.X_WB.translation() = Vector3d(0.5, -1.0, 3.0);  // clear of the robot
   const Vector3d g = setup.state.scene().gravity_W;
-  start.v_WRing = Vector3d(0.5, 0.3, -g.z() * kFlightSteps * setup.h / 2);  // back at 3 m after 1 s
-  start.w_WRing = Vector3d(0.5, 1.0, 2.0);
+  start.v_WB = Vector3d(0.5, 0.3, -g.z() * kFlightSteps * setup.h / 2);  // back at 3 m after 1 s
+  start.w_WB = Vector3d(0.5, 1.0, 2.0);
   const double t_s = kFlightSteps * setup.h;
   const RingMassProperties mass = ComputeRingMassProperties(setup.state.scene().ring, RingShapeOptions{});
-  const Eigen::Matrix3d R_ref = ReferenceRotation(start.X_WRing.linear(), start.w_WRing, mass.I_principal_kgm2, t_s);
-  const double tumbled_deg = AngleBetween(start.X_WRing.linear(), R_ref) * 180 / M_PI;
+  const Eigen::Matrix3d R_ref = ReferenceRotation(start.X_WB.linear(), start.w_WB, mass.I_principal_kgm2, t_s);
+  const double tumbled_deg = AngleBetween(start.X_WB.linear(), R_ref) * 180 / M_PI;
   auto reset = [&](int, Sim& sim) {
     sim.ResetRobot(q0);
-    sim.SetRingState(start);
+    sim.SetBodyState(SceneBody::kRing, start);
   };
   for (int e = 0; e < 3; ++e) {
     if (!sims[e]) continue;
@@ -564,16 +564,16 @@ ScenarioResult RunFlight() {
     double lowest = INFINITY;
     for (int i = 0; i < kFlightSteps; ++i) {
       sims[e]->Step(1);
-      for (const SceneBody body : {SceneBody::kRobot, SceneBody::kPeg, SceneBody::kPlatform, SceneBody::kGround}) {
+      for (const SceneBody& body : {SceneBody::kRobot, SceneBody::kPeg, SceneBody::kPlatform, SceneBody::kGround}) {
         touched = touched || sims[e]->RingTouches(body);
       }
-      lowest = std::min(lowest, sims[e]->ring_state().X_WRing.translation().z());
+      lowest = std::min(lowest, sims[e]->ring_state().X_WB.translation().z());
     }
-    const RingState end = sims[e]->ring_state();
-    r.X_end = end.X_WRing;
+    const BodyState end = sims[e]->ring_state();
+    r.X_end = end.X_WB;
     const Vector3d p_discrete =
-        DiscreteFlightPosition(start.X_WRing.translation(), start.v_WRing, g, setup.h, kFlightSteps);
-    const double error_m = (end.X_WRing.translation() - p_discrete).norm();
+        DiscreteFlightPosition(start.X_WB.translation(), start.v_WB, g, setup.h, kFlightSteps);
+    const double error_m = (end.X_WB.translation() - p_discrete).norm();
     Check(r, !touched && lowest > 2.9, Format("no contact in flight (lowest centre height %.3f m)", lowest));
     Check(
         r, error_m < 1e-6,
@@ -581,9 +581,9 @@ ScenarioResult RunFlight() {
             "after 1 s the centre is %.2g m from the discrete (symplectic Euler) parabola, %.2f mm from the exact one",
             error_m,
             1e3 *
-                (end.X_WRing.translation() - AnalyticFlightPosition(start.X_WRing.translation(), start.v_WRing, g, t_s))
+                (end.X_WB.translation() - AnalyticFlightPosition(start.X_WB.translation(), start.v_WB, g, t_s))
                     .norm()));
-    const double rotation_error_deg = AngleBetween(R_ref, end.X_WRing.linear()) * 180 / M_PI;
+    const double rotation_error_deg = AngleBetween(R_ref, end.X_WB.linear()) * 180 / M_PI;
     Check(r, rotation_error_deg < 1.0,
           Format("tumbling: %.3f deg from the exact torque-free rotation after 1 s (which turns the ring %.1f deg)",
                  rotation_error_deg, tumbled_deg));
@@ -600,11 +600,11 @@ ScenarioResult RunDrop() {
   const VectorXd q0 = setup.state.q();
   auto sims = MakeSims(setup, q0, result);
   const CylinderSpec& peg = setup.state.scene().peg;
-  RingState start;
-  start.X_WRing.translation() = PegTopCentre(peg) + Vector3d(0, 0, 0.15);
+  BodyState start;
+  start.X_WB.translation() = PegTopCentre(peg) + Vector3d(0, 0, 0.15);
   auto reset = [&](int, Sim& sim) {
     sim.ResetRobot(q0);
-    sim.SetRingState(start);
+    sim.SetBodyState(SceneBody::kRing, start);
   };
   for (int e = 0; e < 3; ++e) {
     if (!sims[e]) continue;
@@ -619,20 +619,20 @@ ScenarioResult RunDrop() {
       touched_peg = touched_peg || sims[e]->RingTouches(SceneBody::kPeg);
       most_contacts = std::max(most_contacts, sims[e]->RingContacts());
     }
-    const RingState end = sims[e]->ring_state();
-    r.X_end = end.X_WRing;
-    const PegEncirclement over = EvaluateRingOverPeg(end.X_WRing, setup.state.scene().ring, peg);
+    const BodyState end = sims[e]->ring_state();
+    r.X_end = end.X_WB;
+    const PegEncirclement over = EvaluateRingOverPeg(end.X_WB, setup.state.scene().ring, peg);
     Check(r, over.over_peg, "after 1 s the ring is around the peg: " + over.reason);
     Check(r, !std::isnan(landed_s) && !touched_peg,
           Format("lands on the ground at t = %.3f s without touching the peg; then %.0f contact points on the ring",
                  landed_s, sims[e]->RingContacts()) +
               (touched_peg ? " (it DID touch the peg)" : ""));
-    Check(r, end.v_WRing.norm() < 0.01 && end.w_WRing.norm() < 0.1,
+    Check(r, end.v_WB.norm() < 0.01 && end.w_WB.norm() < 0.1,
           Format("at rest at 1 s: %.1g m/s, %.1g rad/s, centre %.2f mm above the ground, tilt %.3f deg",
-                 end.v_WRing.norm(), end.w_WRing.norm(),
-                 1e3 * (end.X_WRing.translation().z() - setup.state.scene().ground.height_m),
-                 std::acos(std::min(1.0, std::abs(end.X_WRing.linear()(2, 2)))) * 180 / M_PI));
-    const Vector3d drift = end.X_WRing.translation() - start.X_WRing.translation();
+                 end.v_WB.norm(), end.w_WB.norm(),
+                 1e3 * (end.X_WB.translation().z() - setup.state.scene().ground.height_m),
+                 std::acos(std::min(1.0, std::abs(end.X_WB.linear()(2, 2)))) * 180 / M_PI));
+    const Vector3d drift = end.X_WB.translation() - start.X_WB.translation();
     Note(r, Format("horizontal drift after landing flat: %.2f mm", 1e3 * drift.head<2>().norm()));
     Diagnose(r, *sims[e]);
   }

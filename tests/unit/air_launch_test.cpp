@@ -28,13 +28,13 @@ constexpr double kPi = std::numbers::pi;
 const std::string kScenes = std::string(RINGTOSS_SOURCE_DIR) + "/scenes/";
 
 // A launch 1.5-2.5 m behind the robot (-x), 1-2 m up, moving away from it, tumbling.
-RingState RandomLaunch(std::mt19937& rng) {
+BodyState RandomLaunch(std::mt19937& rng) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  RingState s;
-  s.X_WRing = MakePose(Vector3d(-2.0 + 0.5 * unit(rng), unit(rng), 1.5 + 0.5 * unit(rng)),
+  BodyState s;
+  s.X_WB = MakePose(Vector3d(-2.0 + 0.5 * unit(rng), unit(rng), 1.5 + 0.5 * unit(rng)),
                        Vector3d(kPi * unit(rng), kPi * unit(rng), kPi * unit(rng)));
-  s.v_WRing = Vector3d(-1.5 + 1.5 * unit(rng), 2.0 * unit(rng), 0.5 + 1.5 * unit(rng));
-  s.w_WRing = 20.0 * Vector3d(unit(rng), unit(rng), unit(rng));
+  s.v_WB = Vector3d(-1.5 + 1.5 * unit(rng), 2.0 * unit(rng), 0.5 + 1.5 * unit(rng));
+  s.w_WB = 20.0 * Vector3d(unit(rng), unit(rng), unit(rng));
   return s;
 }
 
@@ -46,7 +46,7 @@ TEST(AirLaunch, LaunchRingCrossesWhereTheAirFlightPredicts) {
   std::mt19937 rng(1313);
   double worst_m = 0.0, least_air_effect_m = 1e9;
   for (int launch = 0; launch < 50; ++launch) {
-    const RingState start = RandomLaunch(rng);
+    const BodyState start = RandomLaunch(rng);
     PhysicsWorld world(scene, state.robot(), state.q(), PhysicsSettings{});
     const LaunchReport report = LaunchRing(world, scene, start, /*timeout_s=*/1.0);
     ASSERT_TRUE(report.crossing && report.predicted_crossing) << "launch " << launch;
@@ -55,7 +55,7 @@ TEST(AirLaunch, LaunchRingCrossesWhereTheAirFlightPredicts) {
     EXPECT_LT(gap_m, 1e-6) << "launch " << launch;
     EXPECT_EQ(report.crossing->step, report.predicted_crossing->step) << "launch " << launch;
     // The same launch in vacuum (closed form): the air must have moved it, or the test proves nothing.
-    const auto vacuum = PredictDescendingCrossing(start.X_WRing.translation(), start.v_WRing, scene.gravity_W,
+    const auto vacuum = PredictDescendingCrossing(start.X_WB.translation(), start.v_WB, scene.gravity_W,
                                                   world.time_step_s(), z_top, 1.0);
     ASSERT_TRUE(vacuum);
     least_air_effect_m = std::min(least_air_effect_m, (report.crossing->p_W - vacuum->p_W).norm());
@@ -84,13 +84,13 @@ TEST(AirLaunch, ThrownPegFliesThroughAirAsPredicted) {
     start.v_WB = Vector3d(-1.5 + 1.5 * unit(rng), 2.0 * unit(rng), 0.5 + 1.5 * unit(rng));
     start.w_WB = 20.0 * Vector3d(unit(rng), unit(rng), unit(rng));
     PhysicsWorld world(scene, state.robot(), state.q(), PhysicsSettings{});
-    world.SetThrownState(start);
+    world.SetBodyState(world.roles().thrown, start);
     constexpr int kSteps = 400;  // 0.4 s: still well above the ground
     const std::vector<FreeBodyState> predicted = AirFlightStates(
         scene.air, peg, FreeBodyState{start.X_WB, start.v_WB, start.w_WB}, scene.gravity_W, world.time_step_s(), kSteps);
     for (int k = 1; k <= kSteps; ++k) {
       world.Step();
-      const double gap_m = (world.thrown_state().X_WB.translation() - predicted[k].X_WB.translation()).norm();
+      const double gap_m = (world.body_state(world.roles().thrown).X_WB.translation() - predicted[k].X_WB.translation()).norm();
       worst_m = std::max(worst_m, gap_m);
       ASSERT_LT(gap_m, 1e-6) << "launch " << launch << " step " << k;
     }

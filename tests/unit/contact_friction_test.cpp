@@ -57,7 +57,7 @@ TEST_F(ContactFrictionTest, RestingRingsFrictionStaysInTheCone) {
   for (const double mass_kg : {0.001, 1.0}) {
     for (const bool on_ground : {false, true}) {
       auto world = MakeWorld(mass_kg);
-      if (on_ground) world->SetRingPose(Eigen::Isometry3d(Eigen::Translation3d(1.0, 0.0, 0.03)));
+      if (on_ground) world->SetBodyPose(SceneBody::kRing, Eigen::Isometry3d(Eigen::Translation3d(1.0, 0.0, 0.03)));
       ConeExcess excess;
       for (int i = 0; i < 1000; ++i) {
         world->Step();
@@ -76,13 +76,13 @@ TEST_F(ContactFrictionTest, SlidingRingDeceleratesAtMuG) {
   for (const double mass_kg : {0.001, 1.0}) {
     auto world = MakeWorld(mass_kg);
     world->SetFriction(SceneBody::kGround, 0.3, std::nullopt, std::nullopt);
-    RingState start;
-    start.X_WRing = Eigen::Translation3d(1.0, 0.0, 0.03) * Eigen::Isometry3d::Identity();
-    world->SetRingState(start);
+    BodyState start;
+    start.X_WB = Eigen::Translation3d(1.0, 0.0, 0.03) * Eigen::Isometry3d::Identity();
+    world->SetBodyState(SceneBody::kRing, start);
     world->Step(200);  // settle on the ground
-    start = world->ring_state();
-    start.v_WRing = Eigen::Vector3d(2.0, 1.0, 0).normalized() * 2.0;
-    world->SetRingState(start);
+    start = world->body_state(SceneBody::kRing);
+    start.v_WB = Eigen::Vector3d(2.0, 1.0, 0).normalized() * 2.0;
+    world->SetBodyState(SceneBody::kRing, start);
     ConeExcess excess;
     const int steps = 300;
     for (int i = 0; i < steps; ++i) {
@@ -92,7 +92,7 @@ TEST_F(ContactFrictionTest, SlidingRingDeceleratesAtMuG) {
     EXPECT_EQ(excess.worst_N, 0.0) << mass_kg << " kg: " << excess.where;
     const double g = state_.scene().gravity_W.norm();
     const double t_s = steps * world->time_step_s();
-    const Eigen::Vector3d v = world->ring_state().v_WRing;
+    const Eigen::Vector3d v = world->body_state(SceneBody::kRing).v_WB;
     // Still sliding (2 - 0.3·9.81·0.3 = 1.12 m/s), straight on; within 1 % of mu·g·t (the ring's
     // 16 flat-bottomed pieces and the step's symplectic Euler leave less than that).
     EXPECT_NEAR(2.0 - v.norm(), 0.3 * g * t_s, 0.01 * 0.3 * g * t_s) << mass_kg << " kg";
@@ -111,7 +111,7 @@ TEST_F(ContactFrictionTest, ArmPressedOnThePlatformStaysInTheCone) {
     PhysicsSettings settings;
     settings.direct_contact_solver = direct;
     PhysicsWorld world(scene, state_.robot(), q, settings);
-    world.SetRingPose(Eigen::Isometry3d(Eigen::Translation3d(1.0, 1.0, 0.03)));
+    world.SetBodyPose(SceneBody::kRing, Eigen::Isometry3d(Eigen::Translation3d(1.0, 1.0, 0.03)));
     ConeExcess excess;
     int robot_contacts = 0;
     for (int i = 0; i < 1000; ++i) {

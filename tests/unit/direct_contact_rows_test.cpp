@@ -24,7 +24,7 @@ TEST(DirectContactRowsTest, EveryFieldMatchesBulletsRowsWhileGraspingAndSwinging
   state.SetPositions(q);
   PhysicsSettings settings;
   PhysicsWorld world(state.scene(), state.robot(), state.q(), settings);
-  world.SetRingPose(RingPoseBetweenPads(state.robot(), q, state.scene().robot.X_WBase, state.scene().ring));
+  world.SetBodyPose(SceneBody::kRing, RingPoseBetweenPads(state.robot(), q, state.scene().robot.X_WBase, state.scene().ring));
   world.SetCheckContactRows(true);
   world.CloseGripper();
   world.Step(700);  // closing, then squeezing

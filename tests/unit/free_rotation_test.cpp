@@ -23,10 +23,10 @@ struct Spin {
 };
 
 // L and E from the ring's pose and angular velocity, with its principal inertia in the ring frame.
-Spin SpinOf(const RingState& state, const Eigen::Vector3d& I_R) {
-  const Eigen::Matrix3d R_WR = state.X_WRing.rotation();
+Spin SpinOf(const BodyState& state, const Eigen::Vector3d& I_R) {
+  const Eigen::Matrix3d R_WR = state.X_WB.rotation();
   const Eigen::Matrix3d I_W = R_WR * I_R.asDiagonal() * R_WR.transpose();
-  return {I_W * state.w_WRing, 0.5 * state.w_WRing.dot(I_W * state.w_WRing)};
+  return {I_W * state.w_WB, 0.5 * state.w_WB.dot(I_W * state.w_WB)};
 }
 
 class FreeRotationTest : public ::testing::Test {
@@ -38,11 +38,11 @@ class FreeRotationTest : public ::testing::Test {
     Scene scene = state_->scene();
     scene.gravity_W.setZero();
     world_ = std::make_unique<PhysicsWorld>(scene, state_->robot(), state_->q(), PhysicsSettings{});
-    RingState start;
-    start.X_WRing.translation() = Eigen::Vector3d(-3.0, -3.0, 5.0);
-    start.X_WRing.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 0).normalized()).toRotationMatrix();
-    start.w_WRing = Eigen::Vector3d(7.0, 1.0, 3.0);
-    world_->SetRingState(start);
+    BodyState start;
+    start.X_WB.translation() = Eigen::Vector3d(-3.0, -3.0, 5.0);
+    start.X_WB.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 0).normalized()).toRotationMatrix();
+    start.w_WB = Eigen::Vector3d(7.0, 1.0, 3.0);
+    world_->SetBodyState(SceneBody::kRing, start);
     I_R_ = ComputeRingMassProperties(scene.ring, RingShapeOptions{}).I_principal_kgm2;
   }
   std::unique_ptr<SceneState> state_;
@@ -53,11 +53,11 @@ class FreeRotationTest : public ::testing::Test {
 TEST_F(FreeRotationTest, TumblingRingKeepsItsAngularMomentumAndEnergy) {
   for (const char* scene : {"ring_toss.yaml", "ring_toss_dented.yaml"}) {
     Launch(scene);
-    const Spin start = SpinOf(world_->ring_state(), I_R_);
+    const Spin start = SpinOf(world_->body_state(SceneBody::kRing), I_R_);
     double worst_L = 0, worst_E = 0;
     for (int i = 0; i < 20; ++i) {  // 2 s
       world_->Step(100);
-      const Spin now = SpinOf(world_->ring_state(), I_R_);
+      const Spin now = SpinOf(world_->body_state(SceneBody::kRing), I_R_);
       worst_L = std::max(worst_L, (now.L_W - start.L_W).norm() / start.L_W.norm());
       worst_E = std::max(worst_E, std::abs(now.energy_J - start.energy_J) / start.energy_J);
     }
@@ -74,14 +74,14 @@ TEST_F(FreeRotationTest, TumblingRingKeepsItsAngularMomentumAndEnergy) {
 TEST_F(FreeRotationTest, RoundRingPrecessesAboutItsAngularMomentum) {
   // A symmetric top: the axis n turns about L at |L| / I_x (Landau & Lifshitz §33), exactly.
   Launch("ring_toss.yaml");
-  const RingState start = world_->ring_state();
+  const BodyState start = world_->body_state(SceneBody::kRing);
   ASSERT_NEAR(I_R_.x(), I_R_.y(), 1e-12 * I_R_.x());
   const Eigen::Vector3d L_W = SpinOf(start, I_R_).L_W;
   const double duration_s = 2.0;
   world_->Step(2000);
   const Eigen::Vector3d n_expected =
-      Eigen::AngleAxisd(L_W.norm() / I_R_.x() * duration_s, L_W.normalized()) * start.X_WRing.rotation().col(2);
-  const Eigen::Vector3d n = world_->ring_state().X_WRing.rotation().col(2);
+      Eigen::AngleAxisd(L_W.norm() / I_R_.x() * duration_s, L_W.normalized()) * start.X_WB.rotation().col(2);
+  const Eigen::Vector3d n = world_->body_state(SceneBody::kRing).X_WB.rotation().col(2);
   EXPECT_LT((n - n_expected).norm(), 1e-9);  // round-off: measured 6e-11 (Bullet's implicit term: 0.035)
   EXPECT_NEAR(world_->time_s(), duration_s, 1e-12);
 }

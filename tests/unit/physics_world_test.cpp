@@ -30,17 +30,17 @@ class PhysicsWorldTest : public ::testing::Test {
 
 TEST_F(PhysicsWorldTest, FreeFlightMatchesTheDiscreteSolutionAndTheParabola) {
   auto world = MakeWorld();
-  RingState start;
-  start.X_WRing.translation() = Eigen::Vector3d(-3.0, -3.0, 5.0);  // far from everything
-  start.v_WRing = Eigen::Vector3d(1.0, 0.5, 2.0);
-  world->SetRingState(start);
+  BodyState start;
+  start.X_WB.translation() = Eigen::Vector3d(-3.0, -3.0, 5.0);  // far from everything
+  start.v_WB = Eigen::Vector3d(1.0, 0.5, 2.0);
+  world->SetBodyState(SceneBody::kRing, start);
   const Eigen::Vector3d g = state_.scene().gravity_W;
   const double h = world->time_step_s();
   const int steps = 500;
   world->Step(steps);
-  const Eigen::Vector3d p = world->ring_state().X_WRing.translation();
-  const Eigen::Vector3d p_discrete = DiscreteFlightPosition(start.X_WRing.translation(), start.v_WRing, g, h, steps);
-  const Eigen::Vector3d p_analytic = AnalyticFlightPosition(start.X_WRing.translation(), start.v_WRing, g, steps * h);
+  const Eigen::Vector3d p = world->body_state(SceneBody::kRing).X_WB.translation();
+  const Eigen::Vector3d p_discrete = DiscreteFlightPosition(start.X_WB.translation(), start.v_WB, g, h, steps);
+  const Eigen::Vector3d p_analytic = AnalyticFlightPosition(start.X_WB.translation(), start.v_WB, g, steps * h);
   EXPECT_LT((p - p_discrete).norm(), 1e-9);
   // Symplectic Euler runs ahead of the parabola by g·h·t/2 = 2.45 mm after 0.5 s.
   const double offset = 0.5 * g.norm() * h * steps * h;
@@ -66,12 +66,12 @@ TEST_F(PhysicsWorldTest, RingDroppedCentredOverThePegEndsAroundIt) {
   const Eigen::Vector3d p_top = peg.X_WCylinder * Eigen::Vector3d(0, 0, peg.length_m / 2);
   for (const double offset_m : {0.0, 0.10}) {
     auto world = MakeWorld();
-    RingState start;
-    start.X_WRing.translation() = p_top + Eigen::Vector3d(offset_m, 0, 0.15);
-    world->SetRingState(start);
+    BodyState start;
+    start.X_WB.translation() = p_top + Eigen::Vector3d(offset_m, 0, 0.15);
+    world->SetBodyState(SceneBody::kRing, start);
     const RunResult rest = RunUntil(*world, StopCondition::kRest, 10.0);
     EXPECT_TRUE(rest.reached) << offset_m;
-    const PegEncirclement over = EvaluateRingOverPeg(world->ring_state().X_WRing, state_.scene().ring, peg);
+    const PegEncirclement over = EvaluateRingOverPeg(world->body_state(SceneBody::kRing).X_WB, state_.scene().ring, peg);
     EXPECT_EQ(over.over_peg, offset_m == 0.0) << "offset " << offset_m << ": " << over.reason;
   }
 }
@@ -103,12 +103,12 @@ TEST_F(PhysicsWorldTest, ClosedGripperHoldsTheRingAgainstGravity) {
   const Eigen::VectorXd q = GraspPose(state_);
   state_.SetPositions(q);
   auto world = MakeWorld();
-  world->SetRingPose(RingPoseBetweenPads(robot, q, state_.scene().robot.X_WBase, state_.scene().ring));
+  world->SetBodyPose(SceneBody::kRing, RingPoseBetweenPads(robot, q, state_.scene().robot.X_WBase, state_.scene().ring));
   world->CloseGripper();
   world->Step(700);  // close at the grasp speed (0.5 s for the reference to reach the command) and settle
   const int hand = robot.GetLinkIndex("wsg_body");
   auto held_in_hand = [&]() -> Eigen::Vector3d {
-    return (world->LinkPose(hand).inverse() * world->ring_state().X_WRing).translation();
+    return (world->LinkPose(hand).inverse() * world->body_state(SceneBody::kRing).X_WB).translation();
   };
   const Eigen::Vector3d before = held_in_hand();
   EXPECT_NEAR(world->gripper_force_N(), world->gripper_force_limit_N(), 1e-6);
@@ -126,12 +126,12 @@ TEST_F(PhysicsWorldTest, DirectContactSolverHoldsTheRingWithoutSinking) {
   PhysicsSettings settings;
   settings.direct_contact_solver = true;
   PhysicsWorld world(state_.scene(), robot, state_.q(), settings);
-  world.SetRingPose(RingPoseBetweenPads(robot, q, state_.scene().robot.X_WBase, state_.scene().ring));
+  world.SetBodyPose(SceneBody::kRing, RingPoseBetweenPads(robot, q, state_.scene().robot.X_WBase, state_.scene().ring));
   world.CloseGripper();
   world.Step(700);
   const int hand = robot.GetLinkIndex("wsg_body");
   auto held_in_hand = [&]() -> Eigen::Vector3d {
-    return (world.LinkPose(hand).inverse() * world.ring_state().X_WRing).translation();
+    return (world.LinkPose(hand).inverse() * world.body_state(SceneBody::kRing).X_WB).translation();
   };
   const Eigen::Vector3d before = held_in_hand();
   world.Step(2000);
@@ -147,7 +147,7 @@ TEST_F(PhysicsWorldTest, FingersStaySymmetric) {
   const Eigen::VectorXd q = GraspPose(state_);
   state_.SetPositions(q);
   auto world = MakeWorld();
-  world->SetRingPose(RingPoseBetweenPads(state_.robot(), q, state_.scene().robot.X_WBase, state_.scene().ring));
+  world->SetBodyPose(SceneBody::kRing, RingPoseBetweenPads(state_.robot(), q, state_.scene().robot.X_WBase, state_.scene().ring));
   world->CloseGripper();
   world->Step(500);
   const Eigen::VectorXd q_now = world->q();
@@ -168,13 +168,13 @@ TEST_F(PhysicsWorldTest, LinkPosesAgreeWithOurKinematics) {
 TEST_F(PhysicsWorldTest, SameCommandsGiveTheSameNumbers) {
   auto run = [&] {
     auto world = MakeWorld();
-    RingState start;
+    BodyState start;
     const CylinderSpec& peg = state_.scene().peg;
-    start.X_WRing.translation() = peg.X_WCylinder * Eigen::Vector3d(0.03, 0, peg.length_m / 2 + 0.2);
-    start.w_WRing = Eigen::Vector3d(1, 2, 3);
-    world->SetRingState(start);
+    start.X_WB.translation() = peg.X_WCylinder * Eigen::Vector3d(0.03, 0, peg.length_m / 2 + 0.2);
+    start.w_WB = Eigen::Vector3d(1, 2, 3);
+    world->SetBodyState(SceneBody::kRing, start);
     world->Step(1500);
-    return world->ring_state().X_WRing.matrix();
+    return world->body_state(SceneBody::kRing).X_WB.matrix();
   };
   EXPECT_EQ(run(), run());
 }
@@ -183,37 +183,38 @@ TEST_F(PhysicsWorldTest, BlowUpsStopWithTheLastGoodState) {
   auto world = MakeWorld();
   world->Step(5);
   // Beyond the bounds at once is refused (below); just inside, the first step takes it past 1000 m.
-  RingState wild = world->ring_state();
-  wild.X_WRing.translation() = Eigen::Vector3d(999.95, 0, 1);
-  wild.v_WRing = Eigen::Vector3d(99, 0, 0);
-  world->SetRingState(wild);
+  BodyState wild = world->body_state(SceneBody::kRing);
+  wild.X_WB.translation() = Eigen::Vector3d(999.95, 0, 1);
+  wild.v_WB = Eigen::Vector3d(99, 0, 0);
+  world->SetBodyState(SceneBody::kRing, wild);
   EXPECT_THROW(world->Step(1), SimulationError);
   EXPECT_DOUBLE_EQ(world->time_s(), 0.005);
-  EXPECT_TRUE(world->ring_state().X_WRing.isApprox(wild.X_WRing));
+  EXPECT_TRUE(world->body_state(SceneBody::kRing).X_WB.isApprox(wild.X_WB));
 }
 
 TEST_F(PhysicsWorldTest, BadInputIsRejectedAndChangesNothing) {
   auto world = MakeWorld();
-  RingState bad;
-  bad.v_WRing = Eigen::Vector3d(NAN, 0, 0);
-  const RingState before = world->ring_state();
-  EXPECT_THROW(world->SetRingState(bad), InputError);
-  EXPECT_TRUE(world->ring_state().X_WRing.isApprox(before.X_WRing));
+  BodyState bad;
+  bad.v_WB = Eigen::Vector3d(NAN, 0, 0);
+  const BodyState before = world->body_state(SceneBody::kRing);
+  EXPECT_THROW(world->SetBodyState(SceneBody::kRing, bad), InputError);
+  EXPECT_TRUE(world->body_state(SceneBody::kRing).X_WB.isApprox(before.X_WB));
   EXPECT_THROW(world->SetTimeStep(0.0), InputError);
   EXPECT_THROW(world->SetTimeStep(-1e-3), InputError);
   EXPECT_THROW(world->SetTimeStep(1e-12), InputError);  // below 1e-5 s
-  RingState fast = world->ring_state();
-  fast.v_WRing = Eigen::Vector3d(0, 0, 150);  // beyond the 100 m/s the step calls absurd
-  EXPECT_THROW(world->SetRingState(fast), InputError);
-  fast = world->ring_state();
-  fast.X_WRing.translation() = Eigen::Vector3d(1e300, 1e300, 1e300);
-  EXPECT_THROW(world->SetRingState(fast), InputError);
-  EXPECT_TRUE(world->ring_state().X_WRing.isApprox(before.X_WRing));
+  BodyState fast = world->body_state(SceneBody::kRing);
+  fast.v_WB = Eigen::Vector3d(0, 0, 150);  // beyond the 100 m/s the step calls absurd
+  EXPECT_THROW(world->SetBodyState(SceneBody::kRing, fast), InputError);
+  fast = world->body_state(SceneBody::kRing);
+  fast.X_WB.translation() = Eigen::Vector3d(1e300, 1e300, 1e300);
+  EXPECT_THROW(world->SetBodyState(SceneBody::kRing, fast), InputError);
+  EXPECT_TRUE(world->body_state(SceneBody::kRing).X_WB.isApprox(before.X_WB));
   EXPECT_NO_THROW(world->Step(1));
   EXPECT_THROW(world->SetFriction(SceneBody::kRing, -0.5, std::nullopt, std::nullopt), InputError);
   EXPECT_THROW(world->SetGripperForceLimit(500.0), InputError);
   EXPECT_THROW(world->CommandGripperWidth(1.0), InputError);
-  EXPECT_THROW(ParseSceneBody("table"), InputError);
+  EXPECT_THROW(world->FindBody("table"), InputError);
+  EXPECT_THROW(world->SetFriction(SceneBody("table"), 0.5, std::nullopt, std::nullopt), InputError);
   EXPECT_DOUBLE_EQ(world->time_step_s(), 0.001);
 }
 

@@ -146,7 +146,7 @@ TEST(SessionTest, RefusedWorldInputsLeaveTheWorldSteppable) {
   Session session(table, out);
   ExecuteLine(session, "load " + kScene);
   ExecuteLine(session, "step 10");
-  const RingState ring = session.world->ring_state();
+  const BodyState ring = session.world->body_state(SceneBody::kRing);
   const double t_s = session.world->time_s();
   const std::filesystem::path folder =
       std::filesystem::temp_directory_path() / ("ringtoss_refused_" + std::to_string(getpid()));
@@ -161,7 +161,7 @@ TEST(SessionTest, RefusedWorldInputsLeaveTheWorldSteppable) {
         "follow " + (folder / "fast.csv").string()}) {
     EXPECT_THROW(ExecuteLine(session, bad), Error) << bad;
     EXPECT_EQ(session.world->time_s(), t_s) << bad;
-    EXPECT_TRUE(session.world->ring_state().X_WRing.isApprox(ring.X_WRing)) << bad;
+    EXPECT_TRUE(session.world->body_state(SceneBody::kRing).X_WB.isApprox(ring.X_WB)) << bad;
     EXPECT_NO_THROW(ExecuteLine(session, "step")) << "after " << bad;
     ExecuteLine(session, "reset");
     ExecuteLine(session, "step 10");

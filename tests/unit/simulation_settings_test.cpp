@@ -45,14 +45,14 @@ TEST(SimulationSettingsTest, TheWorldStepsWithTheScenesTimeStep) {
   EXPECT_EQ(world.time_step_s(), 0.002);
   // A ring far from everything falls by the discrete solution of that step: after n steps of
   // semi-implicit Euler, z drops by g h² n (n + 1) / 2.
-  RingState start;
-  start.X_WRing.translation() = Eigen::Vector3d(-3.0, -3.0, 5.0);
-  world.SetRingState(start);
+  BodyState start;
+  start.X_WB.translation() = Eigen::Vector3d(-3.0, -3.0, 5.0);
+  world.SetBodyState(SceneBody::kRing, start);
   const int n = 50;
   world.Step(n);
   EXPECT_NEAR(world.time_s(), n * 0.002, 1e-15);
   const double drop_m = -state.scene().gravity_W.z() * 0.002 * 0.002 * n * (n + 1) / 2;
-  EXPECT_NEAR(5.0 - world.ring_state().X_WRing.translation().z(), drop_m, 1e-9);
+  EXPECT_NEAR(5.0 - world.body_state(SceneBody::kRing).X_WB.translation().z(), drop_m, 1e-9);
   world.SetTimeStep(0.0005);
   EXPECT_EQ(world.simulation().time_step_s, 0.0005);
   EXPECT_THROW(world.SetTimeStep(0.5), InputError);

@@ -177,7 +177,7 @@ TEST(InvertedTossTest, PegLandsInTheRing) {
     o.ideal_grasp = ideal;
     const ExecutionReport r = ExecuteTossPlan(world, loaded.scene, loaded.robot, plan, o);
     SCOPED_TRACE(ideal ? "ideal grasp" : "real grasp");
-    EXPECT_EQ(world.thrown_body(), SceneBody::kPeg);
+    EXPECT_EQ(world.roles().thrown, SceneBody::kPeg);
     EXPECT_TRUE(r.released);
     EXPECT_FALSE(r.dropped_early);
     EXPECT_FALSE(r.robot_touched_after_release) << r.robot_touch_link;

@@ -28,19 +28,19 @@ TEST(TossRolesTest, TheWorldThrowsTheBodyItsGameNames) {
     const SceneState state = SceneState::LoadFile(std::string(RINGTOSS_SOURCE_DIR) + "/scenes/" + file);
     PhysicsWorld world(state.scene(), state.robot(), state.q(), PhysicsSettings{});
     const TossRoles expected = RolesOf(state.scene().game);
-    EXPECT_EQ(world.thrown_body(), expected.thrown) << file;
+    EXPECT_EQ(world.roles().thrown, expected.thrown) << file;
     EXPECT_EQ(world.roles().target, expected.target) << file;
-    EXPECT_STREQ(SceneBodyName(world.thrown_body()), ThrownObjectName(state.scene().game)) << file;
-    EXPECT_STREQ(SceneBodyName(world.roles().target), TargetObjectName(state.scene().game)) << file;
+    EXPECT_EQ(world.roles().thrown.name(), ThrownObjectName(state.scene().game)) << file;
+    EXPECT_EQ(world.roles().target.name(), TargetObjectName(state.scene().game)) << file;
     // Only the thrown body is free: the thrown state carries a velocity, the static target's ring
     // (peg_into_ring) refuses one.
-    BodyState moving = world.thrown_state();
+    BodyState moving = world.body_state(world.roles().thrown);
     moving.v_WB = Eigen::Vector3d(0.1, 0, 0);
-    EXPECT_NO_THROW(world.SetThrownState(moving)) << file;
+    EXPECT_NO_THROW(world.SetBodyState(world.roles().thrown, moving)) << file;
     if (expected.target == SceneBody::kRing) {
-      RingState ring = world.ring_state();
-      ring.v_WRing = Eigen::Vector3d(0.1, 0, 0);
-      EXPECT_THROW(world.SetRingState(ring), InputError) << file;
+      BodyState ring = world.body_state(SceneBody::kRing);
+      ring.v_WB = Eigen::Vector3d(0.1, 0, 0);
+      EXPECT_THROW(world.SetBodyState(SceneBody::kRing, ring), InputError) << file;
     }
   }
 }

@@ -42,7 +42,7 @@ TEST(WorldLifetimeTest, TheWorldOutlivesTheModelItWasBuiltFrom) {
   reference.Step(300);
   EXPECT_EQ(world.q(), reference.q());
   EXPECT_EQ(world.applied_efforts(), reference.applied_efforts());
-  EXPECT_EQ(world.thrown_state().X_WB.matrix(), reference.thrown_state().X_WB.matrix());
+  EXPECT_EQ(world.body_state(world.roles().thrown).X_WB.matrix(), reference.body_state(reference.roles().thrown).X_WB.matrix());
   EXPECT_GT(world.q()(0) - state.q()(0), 0.1);  // it moved
 }
 

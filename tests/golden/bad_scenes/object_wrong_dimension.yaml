@@ -1,0 +1,21 @@
+# expect: objects[0].radius is not a dimension of a box (it takes size); remove it
+# One mistake: a dimension the shape does not take.
+robot:
+  urdf: ../../../scenes/models/iiwa14_wsg50.urdf
+ring:
+  major_radius: 0.10
+  minor_radius: 0.03
+  mass: 0.001
+  pose:
+    xyz: [0.6, 0, 0.43]
+platform:
+  size: [0.3, 0.08, 0.4]
+  pose:
+    xyz: [0.6, 0, 0.2]
+peg:
+  radius: 0.02
+  length: 0.25
+  pose:
+    xyz: [0, 0.76, 0.125]
+objects:
+  - {name: crate, shape: box, size: [0.2, 0.2, 0.2], radius: 0.1, pose: {xyz: [1, 1, 0.1]}}
