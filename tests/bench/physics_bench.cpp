@@ -268,7 +268,7 @@ double AngleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
 }
 
 // The ring in the hand (wsg_body) frame.
-Isometry3d RingInHand(const Sim& sim) { return sim.HandPose().inverse() * sim.body_state(SceneBody::kRing).X_WB; }
+Isometry3d RingInHand(const Sim& sim) { return sim.HandPose().inverse() * sim.ring_state().X_WB; }
 
 // How far the ring has moved in the hand (largest values seen): its centre (mm), the pinched
 // point of its tube (the tube centre between the pads, (R, 0, 0) in the ring frame; mm) and its
@@ -301,9 +301,9 @@ struct Slip {
 void Grasp(Sim& sim, const Setup& setup) {
   const VectorXd q = setup.GraspPose();
   BodyState ring;
-  ring.X_WRing =
+  ring.X_WB =
       RingPoseBetweenPads(setup.state.robot(), q, setup.state.scene().robot.X_WBase, setup.state.scene().ring);
-  sim.SetBodyState(SceneBody::kRing, ring);
+  sim.SetRingState(ring);
   sim.CloseGripper();
   sim.Step(kCloseSteps);
 }
@@ -513,7 +513,7 @@ ScenarioResult RunHold() {
   }
   TimeRounds(result, sims, kHoldSteps, nullptr, [&](int e, Sim& sim) {
     result.engines[e].slip.Update(before[e], RingInHand(sim), R);
-    result.engines[e].X_end = sim.body_state(SceneBody::kRing).X_WB;
+    result.engines[e].X_end = sim.ring_state().X_WB;
   });
   for (int e = 0; e < 3; ++e) {
     if (!sims[e]) continue;
@@ -554,7 +554,7 @@ ScenarioResult RunFlight() {
   const double tumbled_deg = AngleBetween(start.X_WB.linear(), R_ref) * 180 / M_PI;
   auto reset = [&](int, Sim& sim) {
     sim.ResetRobot(q0);
-    sim.SetBodyState(SceneBody::kRing, start);
+    sim.SetRingState(start);
   };
   for (int e = 0; e < 3; ++e) {
     if (!sims[e]) continue;
@@ -604,7 +604,7 @@ ScenarioResult RunDrop() {
   start.X_WB.translation() = PegTopCentre(peg) + Vector3d(0, 0, 0.15);
   auto reset = [&](int, Sim& sim) {
     sim.ResetRobot(q0);
-    sim.SetBodyState(SceneBody::kRing, start);
+    sim.SetRingState(start);
   };
   for (int e = 0; e < 3; ++e) {
     if (!sims[e]) continue;
