@@ -170,7 +170,8 @@ void RegisterShowCommands(CommandTable& table) {
                        .optional = true,
                        .choices = {"scene", "robot", "joints", "limits", "ring", "peg", "platform", "frames"}}},
              .summary = "print the scene, robot, joint positions, limits, bodies or frames",
-             .help = "show / show scene  the whole scene: robot, ring, platform, peg, ground, gravity, step\n"
+             .help = "show / show scene  the whole scene: robot, ring, platform, peg, ground, the scene's\n"
+                     "                   objects, gravity, step\n"
                      "show robot         the kinematic tree: joints with types, parent and child links, axes\n"
                      "show joints        current joint positions (rad or m; degrees beside)\n"
                      "show limits        position, velocity, acceleration and effort limits\n"
