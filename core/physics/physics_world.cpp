@@ -173,6 +173,8 @@ struct PhysicsWorld::Impl {
   btRigidBody& ThrownBody() { return *Thrown().rigid; }
   // The thrown body as the air sees it; set only when scene.air is on (core/physics/air_wrench.h).
   std::optional<AirBody> thrown_air;
+  // Step's scratch, kept so that a step allocates nothing: the free bodies' states before it, their turns.
+  std::vector<BodyState> free_before;
 
   ~Impl() {
     // Bullet objects refer to each other: remove from the world before anything is freed.
@@ -257,6 +259,7 @@ struct PhysicsWorld::Impl {
     Eigen::Vector3d L_before_W;
     Eigen::Vector3d w_free_W;  // ω at the step's end without contacts
   };
+  std::vector<FreeTurn> turns;  // Step's scratch
   static Eigen::Matrix3d InertiaW(const Eigen::Matrix3d& R, const Eigen::Vector3d& I_B) {
     return R * I_B.asDiagonal() * R.transpose();
   }
@@ -761,8 +764,8 @@ void PhysicsWorld::Step(int steps) {
   const RobotModel& model = s.model;
   const int n = model.num_positions();
   const double h = time_step_s();
-  std::vector<BodyState> free_before;
-  std::vector<Impl::FreeTurn> turns;
+  std::vector<BodyState>& free_before = s.free_before;
+  std::vector<Impl::FreeTurn>& turns = s.turns;
   for (int i = 0; i < steps; ++i) {
     const Eigen::VectorXd q = s.robot->q();
     const Eigen::VectorXd qd = s.robot->qd();
