@@ -49,6 +49,22 @@ std::string ClearanceText(const ClearanceEvent& e) {
   return Fixed(e.distance_m) + " between " + e.name_a + " and " + e.name_b + " at t_s " + Fixed(e.t_s);
 }
 
+// The throw's aim through air and the air's forces along the predicted flight.
+void PrintAirAim(std::ostream& out, const AirAim& aim, const std::optional<AirFlightTerms>& terms) {
+  out << "air.aim: shooting through the air flight, " << aim.iterations << " Newton steps, residual "
+      << Fixed(aim.residual_m, 12) << " m\n"
+      << "air.vacuum_release_position_m: " << FixedList(aim.p_release_vacuum_W) << "\n"
+      << "air.vacuum_release_velocity_mps: " << FixedList(aim.v_release_vacuum_W) << "\n"
+      << "air.vacuum_aim_landing_error_m: " << FixedOrNone(aim.vacuum_landing_error_m)
+      << " (the vacuum's aim flown through the air)\n";
+  if (!terms) return;
+  out << "air.buoyancy_N: " << Fixed(terms->buoyancy_N) << "\n"
+      << "air.drag_N: " << Fixed(terms->drag_at_release_N) << " at release, peak " << Fixed(terms->peak_drag_N) << "\n"
+      << "air.lift_N: " << Fixed(terms->lift_at_release_N) << " at release, peak " << Fixed(terms->peak_lift_N) << "\n"
+      << "air.torque_Nm: " << Fixed(terms->torque_at_release_Nm) << " at release, peak " << Fixed(terms->peak_torque_Nm)
+      << "\n";
+}
+
 void PrintPlan(std::ostream& out, const TossPlan& p, const RobotModel& robot, Game game) {
   const ThrowPlan& t = p.throw_plan;
   out << "strategy: " << ThrowStrategyName(t.strategy) << "\n"
@@ -98,8 +114,9 @@ void PrintPlan(std::ostream& out, const TossPlan& p, const RobotModel& robot, Ga
   } else {
     out << "predicted_landing_m: none (never descends through the " << GoalName(game) << " height)\n";
   }
-  out << "planned_landing_error_m: " << FixedOrNone(p.predicted.landing_error_m) << "\n"
-      << "end_time_s: " << Fixed(p.end_time_s) << "\n"
+  out << "planned_landing_error_m: " << FixedOrNone(p.predicted.landing_error_m) << "\n";
+  if (t.air) PrintAirAim(out, *t.air, p.predicted.air);
+  out << "end_time_s: " << Fixed(p.end_time_s) << "\n"
       << "limits: "
       << (p.limit_violation ? "broken: " + DescribeLimitViolation(*p.limit_violation, robot) : std::string("within"))
       << "\n";
@@ -348,7 +365,12 @@ void RegisterPlanCommands(CommandTable& table) {
              .summary = "the plan's segments, release state and predicted landing",
              .help = "Prints the grasp, the segments (phase, start and end time in s), the throw (circle or\n"
                      "sampling statistics), the planned release state, and the landing the simulator's\n"
-                     "discrete flight predicts from it (point and error at the peg-top height).",
+                     "discrete flight predicts from it (point and error at the peg-top height). With the\n"
+                     "scene's air on the release is aimed through the air (shooting: Newton on the crossing\n"
+                     "point of the flight through air at the simulator's step) and air.* lines follow: the\n"
+                     "Newton steps and residual, the vacuum's aim from the same start and how far it would\n"
+                     "land off through the air, the buoyancy, and the drag (along the velocity, against it),\n"
+                     "lift (across it) and torque at release and their peak over the flight (N, N m).",
              .handler = ShowPlanCommand});
   table.Add({.name = "execute",
              .options = {{.name = "--ideal-grasp", .takes_value = false}},

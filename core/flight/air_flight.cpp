@@ -250,45 +250,93 @@ ShootingSolution SolveReleaseThroughAir(const AirSettings& air, const AirBody& b
     return shot;
   };
 
-  Eigen::VectorXd u = shooter.VacuumGuess();
-  check_speed(u);
-  Shot shot = fly(u);
+  const Eigen::VectorXd u0 = shooter.VacuumGuess();
+  check_speed(u0);
+  const NewtonShooting newton = SolveShooting(
+      [&](const Eigen::VectorXd& u) {
+        check_speed(u);
+        return fly(u).residual;
+      },
+      u0, problem.tolerance_m, problem.max_iterations);
+  const Shot shot = fly(newton.u);
+  if (!newton.converged) {
+    throw PlanError(PlanFailure::kAirUnreachable, "the air makes the goal unreachable: shooting did not converge (the nearest crossing is " +
+                    Num((shot.crossing.p_W - problem.p_goal_W).norm(), "%.3g") + " m from the goal)");
+  }
   ShootingSolution solution;
-  for (int iteration = 0; iteration <= problem.max_iterations; ++iteration) {
-    if (shot.residual.norm() <= problem.tolerance_m) {
-      solution.v0_W = shooter.basis() * u;
-      solution.crossing = shot.crossing;
-      solution.miss_m = (shot.crossing.p_W - problem.p_goal_W).norm();
-      solution.iterations = iteration;
-      return solution;
+  solution.v0_W = shooter.basis() * newton.u;
+  solution.crossing = shot.crossing;
+  solution.miss_m = (shot.crossing.p_W - problem.p_goal_W).norm();
+  solution.iterations = newton.iterations;
+  return solution;
+}
+
+AirFlightTerms SummarizeAirFlight(const AirSettings& air, const AirBody& body, const std::vector<FreeBodyState>& states,
+                                  const Eigen::Vector3d& g_W) {
+  if (states.empty()) throw InputError("air flight: no states to sum up");
+  AirFlightTerms terms;
+  const Eigen::Vector3d buoyancy_W = air.enabled ? Eigen::Vector3d(-air.density_kg_m3 * body.volume_m3 * g_W)
+                                                 : Eigen::Vector3d::Zero();
+  terms.buoyancy_N = buoyancy_W.norm();
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    const AirWrench wrench = ComputeAirWrench(air, body, states[k], g_W);
+    const Eigen::Vector3d aero_W = wrench.force_W_N - buoyancy_W;
+    const double speed = states[k].v_WB.norm();
+    const Eigen::Vector3d along = speed > 0.0 ? Eigen::Vector3d(states[k].v_WB / speed) : Eigen::Vector3d::Zero();
+    const double drag_N = -aero_W.dot(along);
+    const double lift_N = (aero_W + drag_N * along).norm();
+    const double torque_Nm = wrench.torque_W_Nm.norm();
+    if (k == 0) {
+      terms.drag_at_release_N = drag_N;
+      terms.lift_at_release_N = lift_N;
+      terms.torque_at_release_Nm = torque_Nm;
     }
-    if (iteration == problem.max_iterations) break;
-    // Central differences: the crossing is smooth in v0 within a step count, continuous across.
-    const int n = static_cast<int>(u.size());
+    terms.peak_drag_N = std::max(terms.peak_drag_N, drag_N);
+    terms.peak_lift_N = std::max(terms.peak_lift_N, lift_N);
+    terms.peak_torque_Nm = std::max(terms.peak_torque_Nm, torque_Nm);
+  }
+  return terms;
+}
+
+NewtonShooting SolveShooting(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& miss, Eigen::VectorXd u0,
+                             double tolerance, int max_iterations) {
+  if (!(tolerance > 0.0) || max_iterations < 1 || u0.size() < 1 || !u0.allFinite()) {
+    throw InputError("shooting: tolerance must be > 0, iterations >= 1, the start finite");
+  }
+  NewtonShooting result;
+  result.u = std::move(u0);
+  result.miss = miss(result.u);
+  const int n = static_cast<int>(result.u.size());
+  if (result.miss.size() != n) throw InputError("shooting: the miss must have as many components as the unknowns");
+  for (int iteration = 0; iteration <= max_iterations; ++iteration) {
+    result.iterations = iteration;
+    if (result.miss.norm() <= tolerance) {
+      result.converged = true;
+      return result;
+    }
+    if (iteration == max_iterations) break;
+    // Central differences: the crossing is smooth in u within a step count, continuous across.
     Eigen::MatrixXd J(n, n);
-    const double delta = 1e-6 * std::max(1.0, u.norm());
+    const double delta = 1e-6 * std::max(1.0, result.u.norm());
     for (int j = 0; j < n; ++j) {
       Eigen::VectorXd du = Eigen::VectorXd::Zero(n);
       du(j) = delta;
-      J.col(j) = (fly(u + du).residual - fly(u - du).residual) / (2.0 * delta);
+      J.col(j) = (miss(result.u + du) - miss(result.u - du)) / (2.0 * delta);
     }
-    const Eigen::VectorXd step = J.fullPivLu().solve(shot.residual);
+    const Eigen::VectorXd step = J.fullPivLu().solve(result.miss);
     if (!step.allFinite()) break;
-    // Halve the step until the miss shrinks (a kink where the step count changes can overshoot).
     double scale = 1.0;
     for (int halving = 0; halving < 20; ++halving, scale *= 0.5) {
-      const Eigen::VectorXd trial = u - scale * step;
-      check_speed(trial);
-      Shot next = fly(trial);
-      if (next.residual.norm() < shot.residual.norm() || halving == 19) {
-        u = trial;
-        shot = next;
+      const Eigen::VectorXd trial = result.u - scale * step;
+      Eigen::VectorXd next = miss(trial);
+      if (next.norm() < result.miss.norm() || halving == 19) {
+        result.u = trial;
+        result.miss = std::move(next);
         break;
       }
     }
   }
-  throw PlanError(PlanFailure::kAirUnreachable, "the air makes the goal unreachable: shooting did not converge (the nearest crossing is " +
-                  Num((shot.crossing.p_W - problem.p_goal_W).norm(), "%.3g") + " m from the goal)");
+  return result;
 }
 
 }  // namespace ringtoss

@@ -13,6 +13,7 @@
 // With the air off (or F = τ = 0) the translation is flight.h's discrete flight exactly.
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -38,6 +39,37 @@ std::optional<HeightCrossing> PredictAirCrossing(const AirSettings& air, const A
 // Where the centre of mass is at time t_s (between steps: on the straight path of the step).
 Eigen::Vector3d AirFlightPositionAt(const AirSettings& air, const AirBody& body, const FreeBodyState& start,
                                     const Eigen::Vector3d& g_W, double h_s, double t_s);
+
+// The air's force along a flight, split by what it does: buoyancy (−ρ V g, ComputeAirWrench's
+// own term), and the rest (drag, lift, added mass) along the centre of mass's velocity (drag:
+// against it) and across it (lift). Magnitudes in N (drag signed: > 0 slows the body), torque about
+// the centre of mass in N·m; "peak" is the largest over the states given.
+struct AirFlightTerms {
+  double buoyancy_N = 0.0;
+  double drag_at_release_N = 0.0;
+  double lift_at_release_N = 0.0;
+  double torque_at_release_Nm = 0.0;
+  double peak_drag_N = 0.0;
+  double peak_lift_N = 0.0;
+  double peak_torque_Nm = 0.0;
+};
+// From the states of a flight, the first the release. Throws InputError for no states.
+AirFlightTerms SummarizeAirFlight(const AirSettings& air, const AirBody& body, const std::vector<FreeBodyState>& states,
+                                  const Eigen::Vector3d& g_W);
+
+// Newton's method on a shooting miss: finds u with |miss(u)| <= tolerance (miss has as many
+// components as u), the Jacobian by central differences (step 1e-6·max(1, |u|)), each Newton step
+// halved until the miss shrinks (a kink where the flight's step count changes can overshoot).
+// `miss` may throw (PlanError: the release is out of reach); converged false when max_iterations
+// Newton steps did not bring the miss within the tolerance.
+struct NewtonShooting {
+  Eigen::VectorXd u;
+  Eigen::VectorXd miss;
+  int iterations = 0;
+  bool converged = false;
+};
+NewtonShooting SolveShooting(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& miss, Eigen::VectorXd u0,
+                             double tolerance, int max_iterations);
 
 // How the release velocity is constrained while shooting solves the rest:
 //   kLevel: no velocity along g (a level release); solves its two other components so the
@@ -66,8 +98,7 @@ struct ShootingSolution {
   int iterations = 0;
 };
 
-// Newton on the crossing point, the Jacobian by central differences of the discrete flight,
-// started from the vacuum's solution. Throws PlanError saying why when the air makes the goal
+// Newton on the crossing point (SolveShooting), started from the vacuum's solution. Throws PlanError saying why when the air makes the goal
 // unreachable (the body does not come down through the goal's height, or would need more than
 // max_speed_mps), or Newton does not converge; InputError for bad input.
 ShootingSolution SolveReleaseThroughAir(const AirSettings& air, const AirBody& body, const ShootingProblem& problem,

@@ -3,12 +3,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
+#include <optional>
+#include <string>
 
 #include "core/errors.h"
 #include "core/kinematics/kinematics.h"
 #include "core/planning/projectile.h"
+#include "core/planning/thrown_flight.h"
 #include "core/scene/robot_roles.h"
 #include "core/text/number_text.h"
 
@@ -23,6 +27,12 @@ constexpr double kDefaultMaxTravel_rad = std::numbers::pi;
 constexpr int kIkAttempts = 40;
 // Longest throw accepted (s): the default scene's lasts 4.8 s.
 constexpr double kMaxThrowDuration_s = 30.0;
+// Aiming through air: a release faster than this is out of reach (the arms here throw at ~1 m/s);
+// the flight is looked at this long; the crossing is solved to the release pose's IK tolerance.
+constexpr double kMaxAirReleaseSpeed_mps = 30.0;
+constexpr double kMaxFlight_s = 10.0;
+constexpr double kAimTolerance_m = 1e-9;
+constexpr int kAimIterations = 40;
 
 struct JointAxis {
   Eigen::Vector3d point_W;
@@ -37,6 +47,59 @@ JointAxis AxisAt(const ThrowContext& context, int joint_index, const Eigen::Vect
 }
 
 std::string Deg(double rad) { return FixedText(rad * kDegPerRad, 2) + " deg"; }
+
+// The circle's release through air: ψ (the release's angle behind the goal's azimuth) and the
+// speed, solved by shooting so the crossing of the goal's height is at the goal.
+struct CircleAim {
+  double psi_rad = 0.0;
+  double speed_mps = 0.0;
+  HeightCrossing crossing;
+  AirAim aim;
+};
+
+CircleAim AimCircleThroughAir(const ThrownFlight& flight, const std::function<ReleaseState(double, double)>& release_of,
+                              double psi0_rad, double speed0_mps, const Eigen::Vector3d& p_goal_W,
+                              const Eigen::Vector3d& up_W, const std::string& thrown) {
+  const Eigen::Vector3d e1 = Eigen::Vector3d(p_goal_W - release_of(psi0_rad, speed0_mps).X_WH.translation());
+  const Eigen::Vector3d along = (e1 - e1.dot(up_W) * up_W).normalized();
+  const Eigen::Vector3d across = up_W.cross(along);
+  auto cross = [&](const Eigen::VectorXd& u) {
+    if (!(std::abs(u(1)) <= kMaxAirReleaseSpeed_mps)) {
+      throw PlanError(PlanFailure::kAirUnreachable, "the air makes the goal unreachable: the " + thrown + " would need a release faster than " +
+                      ShortestText(kMaxAirReleaseSpeed_mps) + " m/s");
+    }
+    const std::optional<HeightCrossing> c = PredictThrownCrossing(flight, release_of(u(0), u(1)), p_goal_W.z(), kMaxFlight_s);
+    if (!c) {
+      throw PlanError(PlanFailure::kAirUnreachable, "the air makes the goal unreachable: released at " + FixedText(u(1), 3) +
+                      " m/s, the " + thrown + " does not come down through the goal's height within " + ShortestText(kMaxFlight_s) +
+                      " s (is it lighter than the air it displaces?)");
+    }
+    return *c;
+  };
+  auto miss = [&](const Eigen::VectorXd& u) {
+    const Eigen::Vector3d d = cross(u).p_W - p_goal_W;
+    return Eigen::Vector2d(d.dot(along), d.dot(across));
+  };
+  const NewtonShooting newton = SolveShooting([&](const Eigen::VectorXd& u) -> Eigen::VectorXd { return miss(u); },
+                                              Eigen::Vector2d(psi0_rad, speed0_mps), kAimTolerance_m, kAimIterations);
+  if (!newton.converged) {
+    throw PlanError(PlanFailure::kAirUnreachable, "the air makes the goal unreachable: shooting did not converge in " +
+                    std::to_string(kAimIterations) + " steps (the nearest crossing " +
+                    FixedText(newton.miss.norm(), 6) + " m from the goal)");
+  }
+  CircleAim result;
+  result.psi_rad = newton.u(0);
+  result.speed_mps = newton.u(1);
+  result.crossing = cross(newton.u);
+  result.aim.iterations = newton.iterations;
+  result.aim.residual_m = newton.miss.norm();
+  const ReleaseState vacuum = release_of(psi0_rad, speed0_mps);
+  result.aim.p_release_vacuum_W = vacuum.X_WH.translation();
+  result.aim.v_release_vacuum_W = vacuum.v_W;
+  const std::optional<HeightCrossing> c = PredictThrownCrossing(flight, vacuum, p_goal_W.z(), kMaxFlight_s);
+  result.aim.vacuum_landing_error_m = c ? (c->p_W - p_goal_W).norm() : std::numeric_limits<double>::quiet_NaN();
+  return result;
+}
 
 // PlanCircularThrow about options.joint_name, with options.elbow_joint_name (may be empty).
 ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThrowOptions& options);
@@ -111,6 +174,8 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
   const Eigen::Vector3d& g_W = scene.gravity_W;
   const Eigen::Vector3d up_W = -g_W.normalized();
   const double h_s = context.time_step_s;
+  ThrownFlight flight = MakeThrownFlight(scene);
+  flight.h_s = h_s;
 
   PoseIkSolver solver(robot, context.held_in_hand, scene.robot.X_WBase);
   PoseIkOptions ik;
@@ -125,8 +190,8 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
   release_ik.tol_rad = 1e-9;
 
   // Why candidates failed: the message gives the first reason of the furthest stage reached
-  // (0 geometry, 1 joint rate, 2 IK, 3 travel and limits after IK, 4 the whole toss's
-  // clearance), the nearest miss.
+  // (0 geometry, 1 the aim through air, 2 joint rate, 3 IK, 4 travel and limits after IK, 5 the
+  // whole toss's clearance), the nearest miss.
   PlanRejection why_not;
   int stage = 0;
   PlanRejection best_reason;
@@ -199,8 +264,8 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
       const double psi = std::acos(radius_m / d_m);
       const Eigen::Vector3d goal_dir = goal_h / d_m;
       const Eigen::Vector3d p_rel = radius_m * (Eigen::AngleAxisd(-direction * psi, up_W) * goal_dir);
-      const Eigen::Vector3d p_release_W = centre_W + p_rel;
-      const Eigen::Vector3d tangent_W = direction * up_W.cross(p_rel.normalized());
+      Eigen::Vector3d p_release_W = centre_W + p_rel;
+      Eigen::Vector3d tangent_W = direction * up_W.cross(p_rel.normalized());
       const double tangent_length_m = std::sqrt(d_m * d_m - radius_m * radius_m);
       double flight_time_s = 0.0;
       try {
@@ -210,28 +275,68 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
         why_not.reason = std::string(e.what()) + " (release height " + ShortestText(release_height_m) + " m)";
         return std::nullopt;
       }
-      stage = 1;
-      const double speed_mps = tangent_length_m / flight_time_s;
-      const double rate_rad_s = direction * axis_sign * speed_mps / radius_m;  // joint velocity
-      if (!options.ignore_limits && std::abs(rate_rad_s) > joint.limits.velocity) {
-        why_not.failure = PlanFailure::kVelocityLimit;
-        why_not.reason = "radius " + ShortestText(radius_m) + " m needs " + joint.name + " at " +
-                  FixedText(std::abs(rate_rad_s), 4) + " rad/s, over its limit " +
-                  FixedText(joint.limits.velocity, 4) + " rad/s";
-        return std::nullopt;
-      }
-      stage = 2;
+      double speed_mps = tangent_length_m / flight_time_s;
       // The held ring at release: axis up, +x (centre → pinch) against the motion when pushing.
-      const Eigen::Vector3d x_W = context.grasp_style == GraspStyle::kPush ? -tangent_W : tangent_W;
-      PoseIkResult release;
-      for (double flip : {1.0, -1.0}) {  // squeeze up or down: the torus does not mind
+      auto held_pose = [&](const Eigen::Vector3d& p_W, const Eigen::Vector3d& t_W, double flip) {
+        const Eigen::Vector3d x_W = context.grasp_style == GraspStyle::kPush ? -t_W : t_W;
         Eigen::Isometry3d X_WHeld = Eigen::Isometry3d::Identity();
         const Eigen::Vector3d z_W = flip * up_W;
         X_WHeld.linear().col(0) = x_W;
         X_WHeld.linear().col(1) = z_W.cross(x_W);
         X_WHeld.linear().col(2) = z_W;
-        X_WHeld.translation() = p_release_W;
-        release = solver.Solve(X_WHeld, seed, release_ik);
+        X_WHeld.translation() = p_W;
+        return X_WHeld;
+      };
+      // With air: the release angle on the circle and the speed by shooting through the air flight,
+      // the release state as the arm gives it (the joint turning alone), from the vacuum's aim.
+      std::optional<CircleAim> air_aim;
+      auto aim_through_air = [&](double flip) {
+        stage = 1;
+        auto release_of = [&](double psi_rad, double speed) {
+          const Eigen::Vector3d p_rel_W = radius_m * (Eigen::AngleAxisd(-direction * psi_rad, up_W) * goal_dir);
+          ReleaseState r;
+          r.X_WH = held_pose(centre_W + p_rel_W, direction * up_W.cross(p_rel_W.normalized()), flip);
+          const double rate = direction * axis_sign * speed / radius_m;
+          r.w_W = rate * axis.axis_W;
+          r.v_W = r.w_W.cross(Eigen::Vector3d(r.X_WH.translation() - axis.point_W));
+          return r;
+        };
+        try {
+          air_aim = AimCircleThroughAir(flight, release_of, psi, speed_mps, context.p_goal_W, up_W,
+                                        ThrownObjectName(scene.game));
+        } catch (const PlanError& e) {
+          why_not.failure = e.failure();
+          why_not.reason = std::string(e.what()) + " (radius " + ShortestText(radius_m) + " m, release height " +
+                           ShortestText(release_height_m) + " m)";
+          return false;
+        }
+        const Eigen::Vector3d p_rel_W = radius_m * (Eigen::AngleAxisd(-direction * air_aim->psi_rad, up_W) * goal_dir);
+        p_release_W = centre_W + p_rel_W;
+        tangent_W = direction * up_W.cross(p_rel_W.normalized());
+        speed_mps = air_aim->speed_mps;
+        flight_time_s = air_aim->crossing.t_s;
+        return true;
+      };
+      if (flight.air.enabled && !aim_through_air(1.0)) return std::nullopt;
+      stage = 2;
+      double rate_rad_s = direction * axis_sign * speed_mps / radius_m;  // joint velocity
+      auto over_rate = [&] {
+        rate_rad_s = direction * axis_sign * speed_mps / radius_m;
+        if (options.ignore_limits || std::abs(rate_rad_s) <= joint.limits.velocity) return false;
+        why_not.failure = PlanFailure::kVelocityLimit;
+        why_not.reason = "radius " + ShortestText(radius_m) + " m needs " + joint.name + " at " +
+                  FixedText(std::abs(rate_rad_s), 4) + " rad/s, over its limit " +
+                  FixedText(joint.limits.velocity, 4) + " rad/s";
+        return true;
+      };
+      if (over_rate()) return std::nullopt;
+      stage = 3;
+      PoseIkResult release;
+      for (double flip : {1.0, -1.0}) {  // squeeze up or down: the torus does not mind
+        // The air sees the other side up: aim again (the ring's pieces may not be symmetric).
+        if (flip < 0.0 && flight.air.enabled && (!aim_through_air(flip) || over_rate())) return std::nullopt;
+        stage = 3;
+        release = solver.Solve(held_pose(p_release_W, tangent_W, flip), seed, release_ik);
         if (release.solved) break;
       }
       if (!release.solved) {
@@ -242,7 +347,7 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
                   " rad off)";
         return std::nullopt;
       }
-      stage = 3;
+      stage = 4;
       const Eigen::VectorXd& q_r = release.q;
       // Room: travel back from the release, stopping distance beyond it.
       const double omega = std::abs(rate_rad_s);
@@ -336,6 +441,7 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
       plan.v_release_W = V.v_W;
       plan.w_release_W = V.w_W;
       plan.flight_time_s = flight_time_s;
+      if (air_aim) plan.air = air_aim->aim;
 
       ThrowCircle circle;
       circle.joint_name = joint.name;
@@ -369,7 +475,7 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
     for (ThrowPlan& plan : found) {
       if (context.candidate_filter) {
         note();
-        stage = 4;
+        stage = 5;
         why_not = context.candidate_filter(plan);
         if (!why_not.empty()) continue;
       }
@@ -406,7 +512,7 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
                             (f.q_start - plan->q_start).cwiseAbs().maxCoeff() < 1e-3);
           }
           if (seen) continue;
-          stage = 4;
+          stage = 5;
           why_not = context.candidate_filter(*plan);
           if (why_not.empty()) return *plan;
           found.push_back(std::move(*plan));

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <optional>
 
+#include "core/flight/air_flight.h"
 #include "core/flight/flight.h"
 #include "core/scene/scene.h"
 
@@ -41,6 +42,8 @@ double DiscreteLevelReleaseFlightTime(const Eigen::Vector3d& p_init_W, const Eig
 struct LandingPrediction {
   std::optional<HeightCrossing> crossing;  // nullopt: never descends through the peg-top height
   double landing_error_m = 0.0;            // NaN without a crossing
+  // With the scene's air on (thrown_flight.h): the air's terms from the release to the crossing.
+  std::optional<AirFlightTerms> air;
 };
 LandingPrediction PredictLanding(const Eigen::Vector3d& p0_W, const Eigen::Vector3d& v0_W, const Eigen::Vector3d& g_W,
                                  double h_s, const Eigen::Vector3d& p_goal_W, double max_time_s = 10.0);

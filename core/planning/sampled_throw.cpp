@@ -47,6 +47,7 @@
 #include "core/planning/sampled_throw.h"
 
 #include "core/planning/projectile.h"
+#include "core/planning/thrown_flight.h"
 
 #include <nlopt.h>
 
@@ -54,7 +55,10 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <set>
 #include <string>
@@ -436,6 +440,42 @@ Isometry3d RingReleasePose(const Vector3d& p_W, const Vector3d& throw_dir_W, Gra
   return X;
 }
 
+// Aiming through air (docs/air.md): a release faster than this is out of reach, the flight is
+// looked at this long, the miss at the flight time solved to the release pose's precision.
+constexpr double kMaxAirReleaseSpeed_mps = 30.0;
+constexpr double kMaxFlight_s = 10.0;
+constexpr double kAimTolerance_m = 1e-9;
+constexpr int kAimIterations = 40;
+
+// The release velocity whose flight through air is at the goal after T (all three components, by
+// shooting from the vacuum's v_vacuum), the release pose turning with its direction as
+// RingReleasePose turns it. Throws PlanError (kAirUnreachable) saying why it cannot.
+Vector3d AimThroughAir(const ThrownFlight& flight, const std::function<ReleaseState(const Vector3d&)>& release_of,
+                       const Vector3d& v_vacuum_W, const Vector3d& p_goal_W, double flight_time_s,
+                       const std::string& thrown, AirAim& aim) {
+  auto miss = [&](const VectorXd& u) -> VectorXd {
+    if (!(u.norm() <= kMaxAirReleaseSpeed_mps)) {
+      throw PlanError(PlanFailure::kAirUnreachable, "the air makes the goal unreachable: the " + thrown +
+                      " would need a release faster than " + ShortestText(kMaxAirReleaseSpeed_mps) + " m/s");
+    }
+    return ThrownPositionAt(flight, release_of(u), flight_time_s) - p_goal_W;
+  };
+  const NewtonShooting newton = SolveShooting(miss, v_vacuum_W, kAimTolerance_m, kAimIterations);
+  if (!newton.converged) {
+    throw PlanError(PlanFailure::kAirUnreachable, "the air makes the goal unreachable: shooting did not converge in " +
+                    std::to_string(kAimIterations) + " steps (" + FixedText(newton.miss.norm(), 6) +
+                    " m from the goal after " + ShortestText(flight_time_s) + " s)");
+  }
+  aim.iterations = newton.iterations;
+  aim.residual_m = newton.miss.norm();
+  const ReleaseState vacuum = release_of(v_vacuum_W);
+  aim.p_release_vacuum_W = vacuum.X_WH.translation();
+  aim.v_release_vacuum_W = v_vacuum_W;
+  const std::optional<HeightCrossing> c = PredictThrownCrossing(flight, vacuum, p_goal_W.z(), kMaxFlight_s);
+  aim.vacuum_landing_error_m = c ? (c->p_W - p_goal_W).norm() : std::numeric_limits<double>::quiet_NaN();
+  return newton.u;
+}
+
 VectorXd Gather(const VectorXd& full, const std::vector<int>& indices) {
   VectorXd out(indices.size());
   for (std::size_t i = 0; i < indices.size(); ++i) out(static_cast<Eigen::Index>(i)) = full(indices[i]);
@@ -476,6 +516,8 @@ ThrowPlan PlanSampledThrow(const ThrowContext& context, const SampledThrowOption
   const Vector3d to_goal = context.p_goal_W - p_WBase;
   const double goal_azimuth_rad = std::atan2(to_goal.y(), to_goal.x());
   const bool ring_axis_up = HeldPoseInHand(context, context.q_seed).linear().col(2).z() >= 0.0;
+  ThrownFlight flight = MakeThrownFlight(scene);
+  flight.h_s = context.time_step_s;
 
   std::mt19937_64 rng(options.rng_seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -504,13 +546,33 @@ ThrowPlan PlanSampledThrow(const ThrowContext& context, const SampledThrowOption
     const Vector3d p_r_W = p_WBase + Vector3d(r_m * std::cos(azimuth_rad), r_m * std::sin(azimuth_rad), z_m);
 
     // 2–3. Release velocity and the ring's release pose.
-    const Vector3d v_r_W = DiscreteReleaseVelocity(p_r_W, context.p_goal_W, scene.gravity_W,
+    Vector3d v_r_W = DiscreteReleaseVelocity(p_r_W, context.p_goal_W, scene.gravity_W,
                                                           options.flight_time_s, context.time_step_s);
     Vector3d throw_dir_W(v_r_W.x(), v_r_W.y(), 0.0);
     if ((context.p_goal_W - p_r_W).head<2>().norm() < kMinHorizontalReach_m || throw_dir_W.norm() < 1e-9) {
       stats.last_failure_kind = PlanFailure::kGoalTooClose;
       stats.last_failure = "release point too close to the goal horizontally";
       continue;
+    }
+    std::optional<AirAim> air_aim;
+    if (flight.air.enabled) {
+      // The release through air: the ring leaves without spin, its pose turned with the velocity.
+      auto release_of = [&](const Vector3d& v_W) {
+        ReleaseState r;
+        r.X_WH = RingReleasePose(p_r_W, Vector3d(v_W.x(), v_W.y(), 0.0).normalized(), context.grasp_style, ring_axis_up);
+        r.v_W = v_W;
+        return r;
+      };
+      try {
+        air_aim.emplace();
+        v_r_W = AimThroughAir(flight, release_of, v_r_W, context.p_goal_W, options.flight_time_s,
+                              ThrownObjectName(scene.game), *air_aim);
+      } catch (const PlanError& e) {
+        stats.last_failure_kind = e.failure();
+        stats.last_failure = e.what();
+        continue;
+      }
+      throw_dir_W = Vector3d(v_r_W.x(), v_r_W.y(), 0.0);
     }
     throw_dir_W.normalize();
     const Isometry3d X_WRing_r = RingReleasePose(p_r_W, throw_dir_W, context.grasp_style, ring_axis_up);
@@ -643,6 +705,7 @@ ThrowPlan PlanSampledThrow(const ThrowContext& context, const SampledThrowOption
     plan.v_release_W = V_ring.v_W;
     plan.w_release_W = V_ring.w_W;
     plan.flight_time_s = options.flight_time_s;
+    plan.air = air_aim;
     if (context.candidate_filter) {
       const PlanRejection why = context.candidate_filter(plan);
       if (!why.empty()) {

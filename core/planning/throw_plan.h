@@ -98,6 +98,17 @@ struct SampledThrowStats {
   PlanFailure last_failure_kind = PlanFailure::kOther;
 };
 
+// How the throw was aimed through the scene's air (docs/air.md): the release solved by shooting
+// (Newton on the crossing point) through the air flight at the simulator's step, and the vacuum's
+// aim from the same start for comparison (its release flown through the same air).
+struct AirAim {
+  int iterations = 0;       // Newton steps
+  double residual_m = 0.0;  // the solved miss components' norm at the end
+  Eigen::Vector3d p_release_vacuum_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_release_vacuum_W = Eigen::Vector3d::Zero();
+  double vacuum_landing_error_m = 0.0;  // the vacuum aim's crossing through air to the goal; NaN: never crosses
+};
+
 struct ThrowPlan {
   ThrowStrategy strategy = ThrowStrategy::kCircular;
   GraspStyle grasp_style = GraspStyle::kPush;
@@ -117,6 +128,7 @@ struct ThrowPlan {
   double flight_time_s = 0.0;  // planned, release to the goal's height
   std::optional<ThrowCircle> circle;         // circular strategy
   std::optional<SampledThrowStats> sampled;  // sampled strategy
+  std::optional<AirAim> air;                 // with the scene's air on
 };
 
 // The held frame's spatial velocity at (q, qd): linear velocity of its origin and angular velocity.

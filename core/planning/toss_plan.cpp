@@ -10,6 +10,7 @@
 #include "core/kinematics/kinematics.h"
 #include "core/physics/ring_shape.h"
 #include "core/planning/plan_clearance.h"
+#include "core/planning/thrown_flight.h"
 #include "core/planning/transit_planner.h"
 #include "core/text/number_text.h"
 
@@ -298,6 +299,13 @@ double FollowThroughClearance(const RobotModel& robot, const Scene& scene, const
   Eigen::VectorXd q = throw_plan.q_release;
   double clearance_m = std::numeric_limits<double>::infinity();
   const Eigen::Vector3d p0 = throw_plan.X_WHeld_release.translation();
+  // With air the flight through it (thrown_flight.h), its poses after each step.
+  const ThrownFlight flight = MakeThrownFlight(scene);
+  std::vector<FreeBodyState> air_states;
+  if (flight.air.enabled) {
+    air_states = ThrownAirStates(flight, PlannedRelease(throw_plan),
+                                 static_cast<int>(std::round(kClearanceWindow_s / scene.simulation.time_step_s)) + 1);
+  }
   for (double t = kClearanceStart_s; t <= kClearanceWindow_s + 1e-12; t += scene.simulation.time_step_s) {
     const JointSample s = traj.Sample(std::min(t_release_s + t, traj.end_time_s()));
     for (size_t i = 0; i < arm.size(); ++i) q(arm[i]) = s.q(i);
@@ -309,6 +317,10 @@ double FollowThroughClearance(const RobotModel& robot, const Scene& scene, const
     X_WRing.translation() = DiscreteFlightPosition(p0, throw_plan.v_release_W, scene.gravity_W, scene.simulation.time_step_s, step);
     const double w = throw_plan.w_release_W.norm();
     if (w > 0) X_WRing.linear() = Eigen::AngleAxisd(w * t, throw_plan.w_release_W / w).toRotationMatrix() * X_WRing.linear();
+    if (!air_states.empty()) {
+      const FreeBodyState& state = air_states[std::min<std::size_t>(step, air_states.size() - 1)];
+      X_WRing = state.X_WB * Eigen::Translation3d(-flight.p_HCm_m);
+    }
     const Eigen::Isometry3d X_RingW = X_WRing.inverse();
     for (const auto& [link, p_L] : points_L) {
       clearance_m = std::min(clearance_m, HeldBodyDistance(scene, X_RingW * (X_WL[link] * p_L)));
@@ -653,8 +665,7 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
                       ShortestText(options.min_clearance_m) + " m)");
     }
   }
-  plan.predicted = PredictLanding(throw_plan.X_WHeld_release.translation(), throw_plan.v_release_W, scene.gravity_W,
-                                  scene.simulation.time_step_s, plan.p_goal_W);
+  plan.predicted = PredictThrownLanding(MakeThrownFlight(scene), PlannedRelease(throw_plan), plan.p_goal_W);
   return plan;
 }
 
