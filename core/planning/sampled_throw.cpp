@@ -554,6 +554,24 @@ ThrowPlan PlanSampledThrow(const ThrowContext& context, const SampledThrowOption
       stats.last_failure = "release point too close to the goal horizontally";
       continue;
     }
+    // 4. IK for the release and the pre-release poses (first, with air, a probe of the vacuum's
+    // release pose: the air turns it by ~1e-4 rad, and shooting costs as much as the IK).
+    PoseIkOptions ik_options;
+    ik_options.max_attempts = kIkAttempts;
+    ik_options.timeout_ms = std::max(RemainingMs(deadline), 0.0);
+    ik_options.rng_seed = ik_seed;
+    std::optional<PoseIkResult> probe;
+    if (flight.air.enabled) {
+      probe = ik.Solve(RingReleasePose(p_r_W, throw_dir_W.normalized(), context.grasp_style, ring_axis_up), context.q_seed,
+                       ik_options);
+      if (!probe->solved) {
+        ++stats.ik_failures;
+        stats.last_failure_kind = PlanFailure::kOutOfReach;
+        stats.last_failure = "release pose unreachable (IK error " + Fixed(probe->position_error_m, 4) + " m, " +
+                             Fixed(probe->orientation_error_rad, 4) + " rad)";
+        continue;
+      }
+    }
     std::optional<AirAim> air_aim;
     if (flight.air.enabled) {
       // The release through air: the ring leaves without spin, its pose turned with the velocity.
@@ -568,6 +586,8 @@ ThrowPlan PlanSampledThrow(const ThrowContext& context, const SampledThrowOption
         v_r_W = AimThroughAir(flight, release_of, v_r_W, context.p_goal_W, options.flight_time_s,
                               ThrownObjectName(scene.game), *air_aim);
       } catch (const PlanError& e) {
+        ++stats.air_unreachable;
+        stats.air_failure = e.what();
         stats.last_failure_kind = e.failure();
         stats.last_failure = e.what();
         continue;
@@ -579,12 +599,7 @@ ThrowPlan PlanSampledThrow(const ThrowContext& context, const SampledThrowOption
     Isometry3d X_WRing_pre = X_WRing_r;
     X_WRing_pre.translation() = p_r_W - options.prerelease_step_s * v_r_W;
 
-    // 4. IK for the release and the pre-release poses.
-    PoseIkOptions ik_options;
-    ik_options.max_attempts = kIkAttempts;
-    ik_options.timeout_ms = std::max(RemainingMs(deadline), 0.0);
-    ik_options.rng_seed = ik_seed;
-    const PoseIkResult release = ik.Solve(X_WRing_r, context.q_seed, ik_options);
+    const PoseIkResult release = ik.Solve(X_WRing_r, probe ? probe->q : context.q_seed, ik_options);
     if (!release.solved) {
       ++stats.ik_failures;
       stats.last_failure_kind = PlanFailure::kOutOfReach;
@@ -724,6 +739,12 @@ ThrowPlan PlanSampledThrow(const ThrowContext& context, const SampledThrowOption
   finish_stats();
   std::string why = out_of_time ? "the " + Fixed(options.timeout_ms, 0) + " ms budget ran out"
                                 : (stats.optimizations >= options.max_tries ? "tries used up" : "samples used up");
+  if (!out_of_time && stats.optimizations == 0 && stats.air_unreachable > 0) {
+    // No sample got past the aim but for the air's refusals: that is the reason, not the last miss.
+    throw PlanError(PlanFailure::kAirUnreachable, "sampled throw: no release reaches the goal through the air (" +
+                    std::to_string(stats.air_unreachable) + " of " + std::to_string(stats.samples) +
+                    " samples aimed in vain, the rest unreachable or too close): " + stats.air_failure);
+  }
   throw PlanError(out_of_time ? PlanFailure::kTimeBudget : stats.last_failure_kind,
                   "sampled throw: no trajectory met every constraint (" + why + "): " +
                   std::to_string(stats.successes) + " of " + std::to_string(stats.optimizations) +

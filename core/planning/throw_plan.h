@@ -94,6 +94,8 @@ struct SampledThrowStats {
   int optimizations = 0;      // trajectory optimisations started ("tries")
   int successes = 0;          // optimisations that met every constraint
   double best_violation = 0;  // largest constraint violation of the best optimisation (0 on success)
+  int air_unreachable = 0;    // samples the air kept from the goal (air on)
+  std::string air_failure;    // the last one's reason
   std::string last_failure;   // why the last try failed, one line
   PlanFailure last_failure_kind = PlanFailure::kOther;
 };

@@ -12,12 +12,28 @@
 namespace ringtoss {
 namespace {
 
+// Faster than this the explicit air flight has gone unstable (the throws here are ~1 m/s).
+constexpr double kBlownUpSpeed_mps = 1000.0;
+
 // Steps within max_time_s, as launch counts them.
 long long StepsWithin(const ThrownFlight& flight, double max_time_s) {
   if (!std::isfinite(max_time_s) || max_time_s < 0.0 || max_time_s / flight.h_s > 1e7) {
     throw InputError("thrown flight: max time must be >= 0 and at most 1e7 steps, got " + ShortestText(max_time_s) + " s");
   }
   return static_cast<long long>(std::ceil(max_time_s / flight.h_s - 1e-9));
+}
+
+// One step through air; a state the explicit air wrench has blown up (h·ρ C A |v| / m far above 1,
+// docs/air.md "Stiffness") is a flight the world cannot fly either.
+FreeBodyState Step(const ThrownFlight& flight, const FreeBodyState& state) {
+  FreeBodyState next = StepAirFlight(flight.air, flight.body, state, flight.g_W, flight.h_s);
+  if (!next.v_WB.allFinite() || !next.w_WB.allFinite() || !next.X_WB.matrix().allFinite() ||
+      next.v_WB.norm() > kBlownUpSpeed_mps) {
+    throw PlanError(PlanFailure::kAirUnreachable, "the air makes the goal unreachable: the flight through air blows up at the " +
+                    ShortestText(flight.h_s) + " s step (released at " + FixedText(state.v_WB.norm(), 3) +
+                    " m/s the air's force changes the velocity by more than it within a step)");
+  }
+  return next;
 }
 
 }  // namespace
@@ -68,7 +84,7 @@ std::optional<HeightCrossing> PredictThrownCrossing(const ThrownFlight& flight, 
   FreeBodyState state = BodyAtRelease(flight, release);
   TrajectorySample before{0.0, HeldOrigin(flight, state)};
   for (long long step = 1; step <= max_steps; ++step) {
-    state = StepAirFlight(flight.air, flight.body, state, flight.g_W, flight.h_s);
+    state = Step(flight, state);
     const TrajectorySample after{static_cast<double>(step) * flight.h_s, HeldOrigin(flight, state)};
     if (auto crossing = FindDescendingCrossing({before, after}, z_m)) {
       crossing->step = static_cast<int>(step);
@@ -95,7 +111,14 @@ Eigen::Vector3d ThrownPositionAt(const ThrownFlight& flight, const ReleaseState&
 }
 
 std::vector<FreeBodyState> ThrownAirStates(const ThrownFlight& flight, const ReleaseState& release, int steps) {
-  return AirFlightStates(flight.air, flight.body, BodyAtRelease(flight, release), flight.g_W, flight.h_s, steps);
+  if (!flight.air.enabled) {
+    return AirFlightStates(flight.air, flight.body, BodyAtRelease(flight, release), flight.g_W, flight.h_s, steps);
+  }
+  if (steps < 0 || steps > 10000000) throw InputError("thrown flight: steps must be in [0, 1e7], got " + std::to_string(steps));
+  std::vector<FreeBodyState> states{BodyAtRelease(flight, release)};
+  states.reserve(static_cast<std::size_t>(steps) + 1);
+  for (int k = 0; k < steps; ++k) states.push_back(Step(flight, states.back()));
+  return states;
 }
 
 LandingPrediction PredictThrownLanding(const ThrownFlight& flight, const ReleaseState& release,

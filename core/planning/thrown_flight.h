@@ -54,6 +54,8 @@ std::optional<HeightCrossing> PredictThrownCrossing(const ThrownFlight& flight, 
 Eigen::Vector3d ThrownPositionAt(const ThrownFlight& flight, const ReleaseState& release, double t_s);
 
 // The centre of mass's states through air after 0, 1, ..., steps steps (air on or off).
+// With air on, these and the functions above throw PlanError (kAirUnreachable) when the explicit
+// flight blows up (docs/air.md, "Stiffness"): the world could not fly it either.
 std::vector<FreeBodyState> ThrownAirStates(const ThrownFlight& flight, const ReleaseState& release, int steps);
 
 // The landing the planner predicts (PredictLanding of projectile.h in vacuum, bit for bit), with the

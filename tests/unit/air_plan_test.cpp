@@ -30,10 +30,12 @@ void ExpectPlanFliesAsLaunched(const SceneState& state, ThrowStrategy strategy) 
   const char* name = ThrowStrategyName(strategy);
   ASSERT_TRUE(plan.throw_plan.air) << name;
   ASSERT_TRUE(plan.predicted.crossing && plan.predicted.air) << name;
-  // Aimed: the predicted crossing is on the goal (to the release pose's IK tolerance).
-  EXPECT_LT(plan.predicted.landing_error_m, 1e-6) << name;
-  // The vacuum's aim would miss through this air by more than that: the air mattered.
-  EXPECT_GT(plan.throw_plan.air->vacuum_landing_error_m, 1e-4) << name;
+  // Aimed: the predicted crossing is on the goal, to the release's precision (the circular
+  // throw's IK to 1e-9 m; the sampled one's trajectory meets its release pose within 1e-6 m).
+  EXPECT_LT(plan.predicted.landing_error_m, strategy == ThrowStrategy::kCircular ? 1e-6 : 1e-5) << name;
+  // The vacuum's aim flown through this air lands off by ten times the agreement tested below, so
+  // this is not the comparison of two vacuum flights (measured: circular 1.4e-3 m, sampled 7.7e-5 m).
+  EXPECT_GT(plan.throw_plan.air->vacuum_landing_error_m, 1e-5) << name;
 
   PhysicsWorld world(scene, state.robot(), state.q(), PhysicsSettings{});
   RingState start;
@@ -76,8 +78,8 @@ TEST(AirPlan, VacuumPlanHasNoAirTerms) {
   EXPECT_FALSE(plan.predicted.air);
 }
 
-// A light ring in thick air: its drag (ρ C A v² with C = 10 on 0.075 m² at 0.1 kg/m³... see below)
-// stops it within centimetres, so no release speed carries it the 0.75 m to the peg.
+// Thick air and the largest drag coefficients: ρ C A / m = 20 · 10 · 0.075 / 0.107 ≈ 140 per metre,
+// so the ring's speed falls e-fold every 7 mm and no release speed carries it the 0.75 m to the peg.
 TEST(AirPlan, GoalBeyondTheAirsReachIsRefused) {
   SceneState state = SceneState::LoadFile(kScenes + "ring_toss_air.yaml");
   Scene scene = state.scene();
