@@ -317,7 +317,29 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
         flight_time_s = air_aim->crossing.t_s;
         return true;
       };
-      if (flight.air.enabled && !aim_through_air(1.0)) return std::nullopt;
+      // With air, first a probe of the vacuum's release pose: the air moves it by ~1 mm, and most
+      // candidates are out of reach, where shooting (~8 ms, air_bench) would be wasted.
+      double first_flip = 1.0;
+      Eigen::VectorXd ik_seed = seed;
+      if (flight.air.enabled) {
+        PoseIkResult probe;
+        for (double flip : {1.0, -1.0}) {
+          probe = solver.Solve(held_pose(p_release_W, tangent_W, flip), seed, release_ik);
+          first_flip = flip;
+          if (probe.solved) break;
+        }
+        if (!probe.solved) {
+          stage = 3;
+          why_not.failure = PlanFailure::kOutOfReach;
+          why_not.reason = "the release at radius " + ShortestText(radius_m) + " m, height " +
+                    ShortestText(release_height_m) + " m is out of reach (best IK attempt " +
+                    FixedText(probe.position_error_m, 4) + " m, " + FixedText(probe.orientation_error_rad, 4) +
+                    " rad off)";
+          return std::nullopt;
+        }
+        ik_seed = probe.q;
+        if (!aim_through_air(first_flip)) return std::nullopt;
+      }
       stage = 2;
       double rate_rad_s = direction * axis_sign * speed_mps / radius_m;  // joint velocity
       auto over_rate = [&] {
@@ -332,11 +354,11 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
       if (over_rate()) return std::nullopt;
       stage = 3;
       PoseIkResult release;
-      for (double flip : {1.0, -1.0}) {  // squeeze up or down: the torus does not mind
+      for (double flip : {first_flip, -first_flip}) {  // squeeze up or down: the torus does not mind
         // The air sees the other side up: aim again (the ring's pieces may not be symmetric).
-        if (flip < 0.0 && flight.air.enabled && (!aim_through_air(flip) || over_rate())) return std::nullopt;
+        if (flip != first_flip && flight.air.enabled && (!aim_through_air(flip) || over_rate())) return std::nullopt;
         stage = 3;
-        release = solver.Solve(held_pose(p_release_W, tangent_W, flip), seed, release_ik);
+        release = solver.Solve(held_pose(p_release_W, tangent_W, flip), ik_seed, release_ik);
         if (release.solved) break;
       }
       if (!release.solved) {
