@@ -190,8 +190,13 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
   release_ik.tol_rad = 1e-9;
 
   // Why candidates failed: the message gives the first reason of the furthest stage reached
-  // (0 geometry, 1 the aim through air, 2 joint rate, 3 IK, 4 travel and limits after IK, 5 the
-  // whole toss's clearance), the nearest miss.
+  // (geometry, joint rate, IK, travel and limits after IK, the whole toss's clearance; with air
+  // the aim and what follows it rank between IK of the vacuum's release and the travel), the
+  // nearest miss.
+  enum Stage {
+    kStageGeometry = 0, kStageRate = 20, kStageIk = 30, kStageAim = 32, kStageAimedRate = 34, kStageAimedIk = 36,
+    kStageTravel = 40, kStageWhole = 50
+  };
   PlanRejection why_not;
   int stage = 0;
   PlanRejection best_reason;
@@ -240,7 +245,7 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
     auto make_plan = [&](double direction, const Eigen::VectorXd& seed,
                          double travel_cap_rad = kDefaultMaxTravel_rad) -> std::optional<ThrowPlan> {
       note();
-      stage = 0;
+      stage = kStageGeometry;
       // The axis as posed at the seed; joints before this one do not move during the throw, so it
       // stays put. It must be vertical for a level, horizontal circle.
       const JointAxis axis = AxisAt(context, *joint_index, context.q_seed);
@@ -291,7 +296,7 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
       // the release state as the arm gives it (the joint turning alone), from the vacuum's aim.
       std::optional<CircleAim> air_aim;
       auto aim_through_air = [&](double flip) {
-        stage = 1;
+        stage = kStageAim;
         auto release_of = [&](double psi_rad, double speed) {
           const Eigen::Vector3d p_rel_W = radius_m * (Eigen::AngleAxisd(-direction * psi_rad, up_W) * goal_dir);
           ReleaseState r;
@@ -329,7 +334,7 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
           if (probe.solved) break;
         }
         if (!probe.solved) {
-          stage = 3;
+          stage = kStageIk;
           why_not.failure = PlanFailure::kOutOfReach;
           why_not.reason = "the release at radius " + ShortestText(radius_m) + " m, height " +
                     ShortestText(release_height_m) + " m is out of reach (best IK attempt " +
@@ -340,7 +345,7 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
         ik_seed = probe.q;
         if (!aim_through_air(first_flip)) return std::nullopt;
       }
-      stage = 2;
+      stage = flight.air.enabled ? kStageAimedRate : kStageRate;
       double rate_rad_s = direction * axis_sign * speed_mps / radius_m;  // joint velocity
       auto over_rate = [&] {
         rate_rad_s = direction * axis_sign * speed_mps / radius_m;
@@ -352,12 +357,11 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
         return true;
       };
       if (over_rate()) return std::nullopt;
-      stage = 3;
       PoseIkResult release;
       for (double flip : {first_flip, -first_flip}) {  // squeeze up or down: the torus does not mind
         // The air sees the other side up: aim again (the ring's pieces may not be symmetric).
         if (flip != first_flip && flight.air.enabled && (!aim_through_air(flip) || over_rate())) return std::nullopt;
-        stage = 3;
+        stage = flight.air.enabled ? kStageAimedIk : kStageIk;
         release = solver.Solve(held_pose(p_release_W, tangent_W, flip), ik_seed, release_ik);
         if (release.solved) break;
       }
@@ -369,7 +373,7 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
                   " rad off)";
         return std::nullopt;
       }
-      stage = 4;
+      stage = kStageTravel;
       const Eigen::VectorXd& q_r = release.q;
       // Room: travel back from the release, stopping distance beyond it.
       const double omega = std::abs(rate_rad_s);
@@ -497,7 +501,7 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
     for (ThrowPlan& plan : found) {
       if (context.candidate_filter) {
         note();
-        stage = 5;
+        stage = kStageWhole;
         why_not = context.candidate_filter(plan);
         if (!why_not.empty()) continue;
       }
@@ -534,7 +538,7 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
                             (f.q_start - plan->q_start).cwiseAbs().maxCoeff() < 1e-3);
           }
           if (seen) continue;
-          stage = 5;
+          stage = kStageWhole;
           why_not = context.candidate_filter(*plan);
           if (why_not.empty()) return *plan;
           found.push_back(std::move(*plan));
