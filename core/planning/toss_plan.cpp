@@ -12,6 +12,7 @@
 #include "core/physics/physics_world.h"
 #include "core/physics/ring_shape.h"
 #include "core/planning/plan_clearance.h"
+#include "core/planning/thrown_flight.h"
 #include "core/planning/transit_planner.h"
 #include "core/text/number_text.h"
 
@@ -331,6 +332,10 @@ FlightClearance FollowThroughClearance(const RobotModel& robot, const Scene& sce
   const double q_on_tube = q_finger.front();
   Eigen::VectorXd q = throw_plan.q_release;
   const Eigen::Vector3d p0 = throw_plan.X_WHeld_release.translation();
+  // With air the flight through it (thrown_flight.h), its poses after each step.
+  const ThrownFlight flight = MakeThrownFlight(scene);
+  std::vector<FreeBodyState> air_states;
+  if (flight.air.enabled) air_states = ThrownAirStates(flight, PlannedRelease(throw_plan), steps + 1);
   for (int step = 0; step <= steps; ++step) {
     const double t = step * h;
     const JointSample s = traj.Sample(std::min(t_release_s + t, traj.end_time_s()));
@@ -343,6 +348,10 @@ FlightClearance FollowThroughClearance(const RobotModel& robot, const Scene& sce
     X_WRing.translation() = DiscreteFlightPosition(p0, throw_plan.v_release_W, scene.gravity_W, h, step);
     const double w = throw_plan.w_release_W.norm();
     if (w > 0) X_WRing.linear() = Eigen::AngleAxisd(w * t, throw_plan.w_release_W / w).toRotationMatrix() * X_WRing.linear();
+    if (!air_states.empty()) {
+      const FreeBodyState& state = air_states[std::min<std::size_t>(step, air_states.size() - 1)];
+      X_WRing = state.X_WB * Eigen::Translation3d(-flight.p_HCm_m);
+    }
     const Eigen::Isometry3d X_RingW = X_WRing.inverse();
     for (const Point& p : points) {
       if (p.pad && pads_on_tube) continue;
@@ -694,8 +703,7 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
                       ShortestText(options.min_clearance_m) + " m)");
     }
   }
-  plan.predicted = PredictLanding(throw_plan.X_WHeld_release.translation(), throw_plan.v_release_W, scene.gravity_W,
-                                  scene.simulation.time_step_s, plan.p_goal_W);
+  plan.predicted = PredictThrownLanding(MakeThrownFlight(scene), PlannedRelease(throw_plan), plan.p_goal_W);
   return plan;
 }
 
