@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/experiments/perturbation.h"
 #include "core/experiments/sweep.h"
 #include "core/experiments/trials.h"
 #include "core/experiments/trials_jsonl.h"
@@ -142,7 +143,10 @@ void SweepCommand(CommandContext& c) {
       TossTrialSetup point_setup = setup;
       ApplySweepValue(parameter, point.value, scene, point_setup);
       const Eigen::Vector3d p_WTarget = TargetPosition(scene);
-      const TrialRecord record{.offset = OffsetFromBase(scene, p_WTarget), .done = true, .result = point.result};
+      const TrialRecord record{.offset = OffsetFromBase(scene, p_WTarget),
+                               .perturbation = point_setup.perturbation,
+                               .done = true,
+                               .result = point.result};
       const std::string value = point.value.profile ? JsonQuote(SweepValueText(parameter, point.value))
                                                     : JsonNumber(point.value.number);
       lines.push_back(TrialJson(i, record, p_WTarget, ", \"parameter\": " + JsonQuote(info.name) + ", \"value\": " + value));
@@ -185,6 +189,59 @@ void SweepCommand(CommandContext& c) {
   if (interrupted) ReportInterrupt(session, "sweep", result.completed(), values.size());
 }
 
+// A perturbed run's columns: the drawn values, one per key (the target's x and y; the joint
+// offset's root mean square over the joints, its values in the --jsonl file).
+std::vector<std::string> PerturbHeader(const PerturbSpec& spec) {
+  std::vector<std::string> header;
+  for (const auto& [key, sigma] : spec.sigma) {
+    switch (key) {
+      case PerturbKey::kPegMm:
+        header.insert(header.end(), {"peg_dx_mm", "peg_dy_mm"});
+        break;
+      case PerturbKey::kJointOffsetMrad:
+        header.push_back("joint_offset_rms_mrad");
+        break;
+      default:
+        header.push_back(Info(key).name);
+    }
+  }
+  return header;
+}
+
+std::vector<std::string> PerturbCells(const PerturbSpec& spec, const Perturbation& p) {
+  std::vector<std::string> cells;
+  for (const auto& [key, sigma] : spec.sigma) {
+    const std::vector<double> values = PerturbationValues(key, p);
+    if (key == PerturbKey::kJointOffsetMrad) {
+      double sum = 0.0;
+      for (double v : values) sum += v * v;
+      cells.push_back(Fixed(values.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(values.size())), 3));
+    } else {
+      for (double v : values) cells.push_back(Fixed(v, 3));
+    }
+  }
+  return cells;
+}
+
+void PrintSuccessBySize(std::ostream& out, const TrialsResult& result) {
+  const std::vector<PerturbSuccessRow> rows = SuccessByPerturbationSize(result);
+  if (rows.empty()) return;
+  out << "perturb: " << PerturbSpecText(result.perturb) << " (sigmas; Gaussian, cut at "
+      << Fixed(kPerturbCut_sigma, 0) << " sigma)\n"
+      << "success_by_size: successes/trials by the drawn size in sigmas (rms over a key's draws)\n";
+  Table table;
+  table.header = {"perturbation", "size_0..1", "size_1..2", "size_2..3"};
+  table.right = {false, true, true, true};
+  for (const PerturbSuccessRow& row : rows) {
+    std::vector<std::string> cells = {row.key ? Info(*row.key).name : "largest"};
+    for (std::size_t b = 0; b < kPerturbSizeBins; ++b) {
+      cells.push_back(std::to_string(row.successes[b]) + "/" + std::to_string(row.done[b]));
+    }
+    table.rows.push_back(std::move(cells));
+  }
+  table.Print(out);
+}
+
 // The header lines, the table, the summary: the same for a run, a resumed run and a merge.
 void PrintTrials(std::ostream& out, const TrialsRun& run, Game game, const TrialsResult& result,
                  const TrialsSummary& s) {
@@ -198,13 +255,18 @@ void PrintTrials(std::ostream& out, const TrialsRun& run, Game game, const Trial
       << "trials.grasp: " << (run.ideal_grasp ? "ideal" : "real") << "\n";
   Table table;
   table.header = TrialHeader(game);
+  const std::vector<std::string> perturb_header = PerturbHeader(run.perturb);
+  table.header.insert(table.header.begin(), perturb_header.begin(), perturb_header.end());
   table.header.insert(table.header.begin(), {"trial", "distance_m", "azimuth_deg"});
   table.right = kTrialRight;
+  table.right.insert(table.right.begin(), perturb_header.size(), true);
   table.right.insert(table.right.begin(), {true, true, true});
   for (std::size_t i = 0; i < result.trials.size(); ++i) {
     const TrialRecord& t = result.trials[i];
     if (!t.done) continue;
     std::vector<std::string> row = TrialCells(t.result);
+    const std::vector<std::string> perturb_cells = PerturbCells(run.perturb, t.perturbation);
+    row.insert(row.begin(), perturb_cells.begin(), perturb_cells.end());
     row.insert(row.begin(), {std::to_string(i + 1), Fixed(t.offset.distance_m, 4), Fixed(t.offset.azimuth_rad * kDegPerRad, 3)});
     table.rows.push_back(std::move(row));
   }
@@ -239,6 +301,7 @@ void PrintTrials(std::ostream& out, const TrialsRun& run, Game game, const Trial
       out << bin.str() << "\n";
     }
   }
+  PrintSuccessBySize(out, result);
 }
 
 // The summary as one JSON object (numbers to the bit; null where nothing landed).
@@ -308,6 +371,7 @@ void TrialsCommand(CommandContext& c) {
   if (c.args.has("--jsonl") && c.args.has("--resume")) {
     throw InputError("--resume FILE appends to FILE: give it without --jsonl");
   }
+  if (c.args.has("--perturb")) options.perturb = ParsePerturbSpec(c.args.word("--perturb"));
   const TossTrialSetup setup = SetupFromArgs(session, c.args);
   const unsigned threads = ThreadsFromArgs(c.args);
   const Game game = state.scene().game;
@@ -317,7 +381,8 @@ void TrialsCommand(CommandContext& c) {
                       .ideal_grasp = setup.execution.ideal_grasp,
                       .game = GameName(game),
                       .scene = state.scene().source_path.string(),
-                      .setup_fingerprint = TrialsSetupFingerprint(state.scene(), setup)};
+                      .setup_fingerprint = TrialsSetupFingerprint(state.scene(), setup),
+                      .perturb = options.perturb};
 
   // The results file, and (resume) what it already holds; checked before any trial runs.
   std::optional<TrialsFile> resumed;
@@ -388,6 +453,14 @@ std::string SweepParameterHelp() {
   return text.str();
 }
 
+std::string PerturbKeyHelp() {
+  std::ostringstream text;
+  for (const PerturbKeyInfo& info : PerturbKeys()) {
+    text << "  " << Pad(std::string(info.name) + " (<= " + Fixed(info.max_sigma, 0) + ")", 24) << info.description << "\n";
+  }
+  return text.str();
+}
+
 std::vector<std::string> SweepParameterNames() {
   std::vector<std::string> names;
   for (const SweepParameterInfo& info : SweepParameters()) names.push_back(info.name);
@@ -434,6 +507,7 @@ void RegisterExperimentCommands(CommandTable& table) {
                o.push_back({.name = "--jsonl", .kind = ArgKind::kPath, .value_name = "FILE"});
                o.push_back({.name = "--resume", .kind = ArgKind::kPath, .value_name = "FILE"});
                o.push_back({.name = "--shard", .kind = ArgKind::kWord, .value_name = "I/K"});
+               o.push_back({.name = "--perturb", .kind = ArgKind::kWord, .value_name = "KEY=SIGMA,..."});
                o.push_back({.name = "--json", .takes_value = false});
                return o;
              }(),
@@ -455,8 +529,13 @@ void RegisterExperimentCommands(CommandTable& table) {
                                  "or machines: --shard I/K runs only the trials whose number minus 1 is I mod K\n"
                                  "(0 <= I < K), 'merge' adds the shards' files up; --resume FILE runs the trials FILE\n"
                                  "lacks and appends them to it (after a kill; give the run's other options again), or\n"
-                                 "starts FILE when there is none.\n") +
-                     kExperimentOptionsHelp + kPlanOptionsHelp +
+                                 "starts FILE when there is none.\n"
+                                 "--perturb KEY=SIGMA,... plans on the scene as it is, then executes in a world with\n"
+                                 "errors: per trial and key a draw from the seed (sigma times a standard normal, cut\n"
+                                 "at 3 sigma; a key's draws do not depend on the other keys), printed in the trial's\n"
+                                 "row (and --jsonl line); the summary adds the successes by the drawn size in sigmas.\n"
+                                 "Keys (sigma in the key's unit):\n") +
+                     PerturbKeyHelp() + kExperimentOptionsHelp + kPlanOptionsHelp +
                      "\nCtrl-C stops after the running trials and prints the rows and figures of those done\n"
                      "(their lines are in the --jsonl file; --resume goes on).",
              .handler = TrialsCommand});

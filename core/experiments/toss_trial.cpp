@@ -42,10 +42,21 @@ TossTrialResult RunTossTrial(const Scene& scene, const RobotModel& robot, const 
     result.throw_joint_acceleration_rad_s2 = std::abs(plan.throw_plan.circle->joint_acceleration_rad_s2);
     result.throw_travel_rad = plan.throw_plan.circle->travel_rad;
   }
+  // The world as it is after planning: the nominal one unless perturbed.
+  Scene world_scene = scene;
+  WorldSetup world_setup = setup.world;
+  std::optional<double> gripper_force_N = setup.gripper_force_N;
+  TossPlan executed_plan;
+  const bool perturbed = !setup.perturbation.identity();
+  if (perturbed) {
+    PerturbWorld(setup.perturbation, robot, world_scene, world_setup, gripper_force_N);
+    executed_plan = PerturbPlan(plan, robot, setup.perturbation);
+  }
   try {
-    const std::unique_ptr<PhysicsWorld> world = BuildWorld(scene, robot, q_start, setup.world);
-    if (setup.gripper_force_N) world->SetGripperForceLimit(*setup.gripper_force_N);
-    const ExecutionReport report = ExecuteTossPlan(*world, scene, robot, plan, setup.execution);
+    const std::unique_ptr<PhysicsWorld> world = BuildWorld(world_scene, robot, q_start, world_setup);
+    if (gripper_force_N) world->SetGripperForceLimit(*gripper_force_N);
+    const ExecutionReport report =
+        ExecuteTossPlan(*world, world_scene, robot, perturbed ? executed_plan : plan, setup.execution);
     result.released = report.released;
     result.release_time_s = report.release_time_s;
     result.release_position_m = report.release_state.X_WB.translation();

@@ -10,6 +10,7 @@
 
 #include "core/execution/miss_reason.h"
 #include "core/execution/toss_execution.h"
+#include "core/experiments/perturbation.h"
 #include "core/model/robot_model.h"
 #include "core/physics/world_setup.h"
 #include "core/planning/toss_plan.h"
@@ -22,6 +23,8 @@ struct TossTrialSetup {
   std::optional<double> gripper_force_N;  // the fingers' force limit; nullopt: the scene's
   TossPlanOptions plan;                   // the time step is the scene's (Scene::simulation)
   ExecutionOptions execution;             // ideal_grasp, landing timeout
+  // The world's errors after planning (perturbation.h): the plan is made without them.
+  Perturbation perturbation;
 };
 
 enum class TrialStatus {
@@ -68,7 +71,8 @@ struct TossTrialResult {
   std::string miss_reason;  // "" on success (MissReason)
 };
 
-// Plans the toss from q_start on the scene and executes it in a fresh world. PlanError and
+// Plans the toss from q_start on the scene and executes it in a fresh world (perturbed by
+// setup.perturbation: the miss is classified against the nominal plan). PlanError and
 // SimulationError become the result's status; InputError (bad settings) is thrown.
 TossTrialResult RunTossTrial(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
                              const TossTrialSetup& setup);

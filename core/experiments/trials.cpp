@@ -9,16 +9,10 @@
 #include <random>
 
 #include "core/errors.h"
+#include "core/experiments/trial_random.h"
 #include "core/text/number_text.h"
 
 namespace ringtoss {
-namespace {
-
-// A double in [0, 1) from the generator's top 53 bits: the same on every standard library
-// (std::uniform_real_distribution's algorithm is not fixed by the standard).
-double Unit(std::mt19937_64& generator) { return static_cast<double>(generator() >> 11) * 0x1.0p-53; }
-
-}  // namespace
 
 TrialBand DefaultTrialBand() {
   constexpr double kRadPerDeg = std::numbers::pi / 180.0;
@@ -44,23 +38,17 @@ void CheckTrialBand(const TrialBand& b) {
 }
 
 std::mt19937_64 TrialGenerator(std::uint64_t seed, std::size_t index) {
-  // SplitMix64 (Steele, Lea & Flood 2014) of the pair: nearby seeds and indices give unrelated
-  // streams, which consecutive raw seeds to mt19937_64 would not guarantee.
-  auto mix = [](std::uint64_t z) {
-    z += 0x9e3779b97f4a7c15ULL;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  };
-  return std::mt19937_64(mix(mix(seed) ^ static_cast<std::uint64_t>(index)));
+  // SplitMix64 of the pair: nearby seeds and indices give unrelated streams, which consecutive
+  // raw seeds to mt19937_64 would not guarantee.
+  return std::mt19937_64(SplitMix64(SplitMix64(seed) ^ static_cast<std::uint64_t>(index)));
 }
 
 BaseOffset DrawTrialOffset(const TrialBand& band, std::uint64_t seed, std::size_t index) {
   std::mt19937_64 generator = TrialGenerator(seed, index);
   const double r2_lo = band.min_distance_m * band.min_distance_m;
   const double r2_hi = band.max_distance_m * band.max_distance_m;
-  const double u_r = Unit(generator);  // drawn in this order: distance, then azimuth
-  const double u_a = Unit(generator);
+  const double u_r = UnitDraw(generator);  // drawn in this order: distance, then azimuth
+  const double u_a = UnitDraw(generator);
   return {std::sqrt(r2_lo + u_r * (r2_hi - r2_lo)),
           band.min_azimuth_rad + u_a * (band.max_azimuth_rad - band.min_azimuth_rad)};
 }
@@ -91,11 +79,16 @@ TrialsResult RunTrials(const Scene& scene, const RobotModel& robot, const Eigen:
   result.seed = seed;
   result.band = band;
   result.ideal_grasp = setup.execution.ideal_grasp;
+  result.perturb = options.perturb;
   const std::vector<BaseOffset> offsets = DrawTrialOffsets(band, seed, count);
+  const std::size_t n_arm_joints = ArmQIndices(robot, scene).size();
   result.trials.resize(count);
   std::vector<std::size_t> to_run;  // the trials this call runs, in index order
   for (std::size_t i = 0; i < count; ++i) {
     result.trials[i].offset = offsets[i];
+    if (!options.perturb.empty()) {
+      result.trials[i].perturbation = DrawPerturbation(options.perturb, seed, i, n_arm_joints);
+    }
     if (const auto known = options.known.find(i); known != options.known.end()) {
       result.trials[i].result = known->second;
       result.trials[i].done = true;
@@ -113,7 +106,9 @@ TrialsResult RunTrials(const Scene& scene, const RobotModel& robot, const Eigen:
         Scene trial_scene = scene;
         MoveTarget(trial_scene, offsets[i]);
         TrialRecord& record = result.trials[i];
-        record.result = RunTossTrial(trial_scene, robot, q_start, setup);
+        TossTrialSetup trial_setup = setup;
+        trial_setup.perturbation = record.perturbation;
+        record.result = RunTossTrial(trial_scene, robot, q_start, trial_setup);
         record.done = true;  // the callback's view; kept below only if the task ended normally
         if (options.on_trial_done) {
           const std::lock_guard lock(done_mutex);
@@ -189,6 +184,26 @@ TrialsSummary Summarize(const TrialsResult& result) {
     }
   }
   return s;
+}
+
+std::vector<PerturbSuccessRow> SuccessByPerturbationSize(const TrialsResult& result) {
+  std::vector<PerturbSuccessRow> rows;
+  if (result.perturb.empty()) return rows;
+  for (const auto& [key, sigma] : result.perturb.sigma) rows.push_back({.key = key});
+  rows.push_back({.key = std::nullopt});
+  auto bin = [](double size) { return std::min<std::size_t>(static_cast<std::size_t>(std::max(size, 0.0)), kPerturbSizeBins - 1); };
+  for (const TrialRecord& t : result.trials) {
+    if (!t.done) continue;
+    double largest = 0.0;
+    for (PerturbSuccessRow& row : rows) {
+      const double size = row.key ? PerturbationSize(*row.key, t.perturbation, result.perturb) : largest;
+      largest = std::max(largest, size);
+      const std::size_t b = bin(size);
+      ++row.done[b];
+      if (t.result.success) ++row.successes[b];
+    }
+  }
+  return rows;
 }
 
 }  // namespace ringtoss

@@ -6,13 +6,16 @@
 // depend on the thread count, on which other trials run (shards) or on their order.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <random>
 #include <vector>
 
 #include "core/parallel/parallel_work.h"
+#include "core/experiments/perturbation.h"
 #include "core/experiments/sweep.h"
 #include "core/experiments/toss_trial.h"
 
@@ -52,6 +55,7 @@ void CheckTrialShard(const TrialShard& shard);
 
 struct TrialRecord {
   BaseOffset offset;
+  Perturbation perturbation;  // drawn from the seed (identity without a PerturbSpec)
   bool done = false;
   TossTrialResult result;
 };
@@ -60,12 +64,16 @@ struct TrialsResult {
   std::uint64_t seed = kDefaultTrialSeed;
   TrialBand band;
   bool ideal_grasp = false;
+  PerturbSpec perturb;
   std::vector<TrialRecord> trials;
   bool cancelled = false;
 };
 
 struct TrialsRunOptions {
   TrialShard shard;
+  // The world's errors after planning, drawn per trial (DrawPerturbation with the run's seed and
+  // the trial's index); empty: none, and every draw as without it.
+  PerturbSpec perturb;
   // Results already known (0-based index -> result, e.g. from a file being resumed): taken as
   // done, not run again. Their offsets are drawn as for the others.
   std::map<std::size_t, TossTrialResult> known;
@@ -109,5 +117,15 @@ struct TrialsSummary {
   std::vector<std::size_t> histogram;  // LandingHistogramEdges_m().size() + 1 bins
 };
 TrialsSummary Summarize(const TrialsResult& result);
+
+// Success by perturbation size: per key of the run's PerturbSpec (and, last, by the largest of a
+// trial's sizes: key nullopt), the trials done in each bin of the drawn size in sigmas
+// (PerturbationSize): [0, 1), [1, 2), [2, 3] (draws are cut at 3 sigma).
+inline constexpr std::size_t kPerturbSizeBins = 3;
+struct PerturbSuccessRow {
+  std::optional<PerturbKey> key;
+  std::array<std::size_t, kPerturbSizeBins> done{}, successes{};
+};
+std::vector<PerturbSuccessRow> SuccessByPerturbationSize(const TrialsResult& result);
 
 }  // namespace ringtoss

@@ -95,6 +95,16 @@ class LineReader {
     }
     return v;
   }
+  Eigen::VectorXd Numbers(const std::string& key) const {
+    const std::vector<JsonValue>& items = Typed(key, JsonValue::Type::kArray).AsArray();
+    Eigen::VectorXd v(static_cast<Eigen::Index>(items.size()));
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      if (items[i].type() != JsonValue::Type::kNumber) Fail(key, "expected numbers");
+      v(static_cast<Eigen::Index>(i)) = items[i].AsNumber();
+    }
+    return v;
+  }
+  bool Has(const std::string& key) const { return object_.Find(key) != nullptr; }
   LineReader Object(const std::string& key) const {
     return LineReader(Typed(key, JsonValue::Type::kObject), where_ + ": '" + key + "'");
   }
@@ -128,6 +138,17 @@ TrialsRun ReadRun(const LineReader& r) {
   run.game = r.String("game");
   run.scene = r.String("scene");
   run.setup_fingerprint = r.String("setup_fingerprint");
+  if (r.Has("perturb")) {
+    const LineReader perturb = r.Object("perturb");
+    for (const PerturbKeyInfo& info : PerturbKeys()) {
+      if (!perturb.Has(info.name)) continue;
+      const double sigma = perturb.Finite(info.name);
+      if (sigma < 0.0 || sigma > info.max_sigma) {
+        perturb.Fail(info.name, "expected a sigma 0 .. " + ShortestText(info.max_sigma) + ", got " + ShortestText(sigma));
+      }
+      run.perturb.sigma[info.key] = sigma;
+    }
+  }
   return run;
 }
 
@@ -157,6 +178,17 @@ std::pair<std::size_t, TrialRecord> ReadTrial(const LineReader& r, const TrialsR
   t.done = true;
   const LineReader target = r.Object("target");
   t.offset = {target.Finite("distance_m"), target.Finite("azimuth_rad")};
+  if (r.Has("perturbation")) {
+    const LineReader p = r.Object("perturbation");
+    t.perturbation.release_delay_s = p.Finite("release_delay_s");
+    const Eigen::VectorXd offset = p.Numbers("target_offset_m");
+    if (offset.size() != 2) p.Fail("target_offset_m", "expected 2 numbers");
+    t.perturbation.target_offset_m = offset;
+    t.perturbation.mass_factor = p.Finite("mass_factor");
+    t.perturbation.friction_factor = p.Finite("friction_factor");
+    t.perturbation.grip_force_factor = p.Finite("grip_force_factor");
+    t.perturbation.joint_offset_rad = p.Numbers("joint_offset_rad");
+  }
   TossTrialResult& x = t.result;
   x.status = ParseStatus(r);
   const JsonValue& error = r.Get("error");
@@ -195,6 +227,17 @@ std::pair<std::size_t, TrialRecord> ReadTrial(const LineReader& r, const TrialsR
   return {number - 1, std::move(t)};
 }
 
+// ", \"perturb\": {\"KEY\": SIGMA, ...}", or nothing for no perturbation.
+std::string PerturbSpecJson(const PerturbSpec& spec) {
+  if (spec.empty()) return "";
+  std::string text = ", \"perturb\": {";
+  for (const auto& [key, sigma] : spec.sigma) {
+    if (text.back() != '{') text += ", ";
+    text += JsonQuote(Info(key).name) + ": " + Num(sigma);
+  }
+  return text + "}";
+}
+
 bool SameResult(const TrialRecord& a, const TrialRecord& b) {
   return TrialJson(0, a, Eigen::Vector3d::Zero()) == TrialJson(0, b, Eigen::Vector3d::Zero());
 }
@@ -204,6 +247,9 @@ std::string RunDifference(const TrialsRun& a, const TrialsRun& b) {
   if (a.seed != b.seed) return "seed " + std::to_string(a.seed) + " and " + std::to_string(b.seed);
   if (a.game != b.game) return "game " + a.game + " and " + b.game;
   if (a.ideal_grasp != b.ideal_grasp) return "grasp";
+  if (PerturbSpecText(a.perturb) != PerturbSpecText(b.perturb)) {
+    return "perturb '" + PerturbSpecText(a.perturb) + "' and '" + PerturbSpecText(b.perturb) + "'";
+  }
   if (a.setup_fingerprint == b.setup_fingerprint) return "band";
   return "scene or setup (" + a.scene + " fingerprint " + a.setup_fingerprint + " and " + b.scene + " fingerprint " +
          b.setup_fingerprint + ")";
@@ -264,7 +310,8 @@ std::string TrialsRunJson(const TrialsRun& run) {
          ", \"max_distance_m\": " + Num(run.band.max_distance_m) + ", \"min_azimuth_rad\": " +
          Num(run.band.min_azimuth_rad) + ", \"max_azimuth_rad\": " + Num(run.band.max_azimuth_rad) +
          "}, \"grasp\": " + (run.ideal_grasp ? "\"ideal\"" : "\"real\"") + ", \"game\": " + JsonQuote(run.game) +
-         ", \"scene\": " + JsonQuote(run.scene) + ", \"setup_fingerprint\": " + JsonQuote(run.setup_fingerprint) + "}";
+         ", \"scene\": " + JsonQuote(run.scene) + ", \"setup_fingerprint\": " + JsonQuote(run.setup_fingerprint) +
+         PerturbSpecJson(run.perturb) + "}";
 }
 
 std::string TrialJson(std::size_t index, const TrialRecord& t, const Eigen::Vector3d& p_WTarget,
@@ -273,6 +320,13 @@ std::string TrialJson(std::size_t index, const TrialRecord& t, const Eigen::Vect
   std::string s = "{\"type\": \"trial\", \"trial\": " + std::to_string(index + 1) + members;
   s += ", \"target\": {\"distance_m\": " + Num(t.offset.distance_m) + ", \"azimuth_rad\": " + Num(t.offset.azimuth_rad) +
        ", \"position_m\": " + Vec(p_WTarget) + "}";
+  if (!t.perturbation.identity()) {
+    const Perturbation& p = t.perturbation;
+    s += ", \"perturbation\": {\"release_delay_s\": " + Num(p.release_delay_s) +
+         ", \"target_offset_m\": " + JsonArray(p.target_offset_m) + ", \"mass_factor\": " + Num(p.mass_factor) +
+         ", \"friction_factor\": " + Num(p.friction_factor) + ", \"grip_force_factor\": " +
+         Num(p.grip_force_factor) + ", \"joint_offset_rad\": " + JsonArray(p.joint_offset_rad) + "}";
+  }
   s += ", \"status\": " + JsonQuote(TrialStatusName(x.status));
   s += ", \"error\": " + (x.error.empty() ? std::string("null") : JsonQuote(x.error));
   s += ", \"strategy\": " + JsonQuote(x.strategy) + ", \"grasp_style\": " + JsonQuote(x.grasp_style);
@@ -353,6 +407,7 @@ TrialsResult MergeTrialsFiles(const std::vector<TrialsFile>& files) {
   result.seed = run.seed;
   result.band = run.band;
   result.ideal_grasp = run.ideal_grasp;
+  result.perturb = run.perturb;
   result.trials.resize(run.count);
   std::vector<const TrialsFile*> from(run.count, nullptr);
   for (std::size_t i = 0; i < run.count; ++i) result.trials[i].offset = DrawTrialOffset(run.band, run.seed, i);

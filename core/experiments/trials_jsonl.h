@@ -29,6 +29,7 @@ struct TrialsRun {
   std::string scene;   // the scene file, as loaded (for people: runs compare its bytes' hash)
   // A hash of everything else a trial's outcome depends on (TrialsSetupFingerprint).
   std::string setup_fingerprint;
+  PerturbSpec perturb;  // written only when not empty (a run without it reads as before)
 };
 bool operator==(const TrialsRun& a, const TrialsRun& b);
 
