@@ -27,14 +27,16 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 std::vector<OptionSpec> ExperimentOptionSpecs() {
   std::vector<OptionSpec> o = PlanOptionSpecs();
   o.push_back({.name = "--ideal-grasp", .takes_value = false});
+  o.push_back({.name = "--robust", .takes_value = false});
   o.push_back({.name = "--threads", .kind = ArgKind::kInteger, .value_name = "N"});
   return o;
 }
 
 const char* const kExperimentOptionsHelp =
     "--ideal-grasp: weld the thrown object to the hand until the release (as 'execute\n"
-    "--ideal-grasp'); --threads N: run on N threads (default: every core; the numbers are the same\n"
-    "for any N). Each toss plans and executes in a world of its own, built like the shell's: the\n"
+    "--ideal-grasp'); --robust: plan each toss as 'plan --robust' does (the release with the largest\n"
+    "margin; a whole plan per candidate); --threads N: run on N threads (default: every core; the\n"
+    "numbers are the same for any N). Each toss plans and executes in a world of its own, built like the shell's: the\n"
     "scene as posed now, 'set timestep', 'set solver ...', 'set control ...' and 'set friction'.\n"
     "The fingers squeeze with the scene's gripper_force_limit ('set gripper force' changes only the\n"
     "live world). The plan options are 'plan's:\n";
@@ -45,6 +47,7 @@ TossTrialSetup SetupFromArgs(const Session& session, const Args& args) {
   setup.world = session.CurrentWorldSetup();
   setup.plan = OptionsFromArgs(session, args);
   setup.execution.ideal_grasp = args.flag("--ideal-grasp");
+  setup.robust = args.flag("--robust");
   return setup;
 }
 

@@ -15,6 +15,8 @@
 #include "core/text/json_write.h"
 #include "core/text/quote_text.h"
 #include "core/math/pose.h"
+#include "core/planning/release_margin.h"
+#include "core/planning/robust_release.h"
 #include "shell/commands.h"
 #include "shell/current_plan.h"
 #include "shell/format.h"
@@ -103,6 +105,19 @@ void PrintPlan(std::ostream& out, const TossPlan& p, const RobotModel& robot, Ga
       << "limits: "
       << (p.limit_violation ? "broken: " + DescribeLimitViolation(*p.limit_violation, robot) : std::string("within"))
       << "\n";
+}
+
+// The release margin (release_margin.h) in ms, mm and mm/s.
+void PrintReleaseMargin(std::ostream& out, const ReleaseMargin& m) {
+  auto ms = [](double s) { return std::isfinite(s) ? Fixed(1e3 * s, 3) : std::string("unbounded"); };
+  out << "release_margin.tolerance_mm: " << Fixed(1e3 * m.tolerance_m, 3) << " (hole radius - peg radius "
+      << Fixed(1e3 * m.hole_clearance_m, 3) << " mm, narrowed by the tilt " << Deg(m.tilt_rad) << " deg at the crossing)\n"
+      << "release_margin.landing_mm: " << Fixed(1e3 * m.landing_margin_m, 3) << " (tolerance - planned error "
+      << Fixed(1e3 * m.planned_error_m, 3) << " mm)\n"
+      << "release_margin.timing_sensitivity_mm_per_ms: " << Fixed(m.timing_sensitivity_m_per_s, 3) << "\n"
+      << "release_margin.velocity_sensitivity_mm_per_mmps: " << Fixed(m.velocity_sensitivity_s, 4) << "\n"
+      << "release_margin: " << ms(m.timing_margin_s) << " ms of release timing, " << Fixed(1e3 * m.landing_margin_m, 3)
+      << " mm of landing, " << ms(m.velocity_margin_mps) << " mm/s of release velocity\n";
 }
 
 struct ReportEntry {
@@ -220,7 +235,20 @@ void PlanThrowCommand(CommandContext& c) {
 
 void PlanCommand(CommandContext& c) {
   const SceneState& state = c.session.RequireScene();
-  TossPlan plan = PlanToss(state.scene(), state.robot(), state.q(), OptionsFromArgs(c.session, c.args));
+  const TossPlanOptions options = OptionsFromArgs(c.session, c.args);
+  if (c.args.flag("--robust")) {
+    RobustPlanStats stats;
+    TossPlan plan = PlanRobustToss(state.scene(), state.robot(), state.q(), options, &stats);
+    PrintGrasp(c.session.out, plan.grasp, state.scene().game);
+    PrintPlan(c.session.out, plan, state.robot(), state.scene().game);
+    c.session.out << "robust.candidates: " << stats.candidates << "\n"
+                  << "robust.planned: " << stats.planned << " (the default plan first)\n"
+                  << "robust.chosen: " << (stats.chosen < 0 ? std::string("the default plan") : "candidate " + std::to_string(stats.chosen + 1)) << "\n";
+    PrintReleaseMargin(c.session.out, stats.margin);
+    StorePlan(c.session, std::move(plan));
+    return;
+  }
+  TossPlan plan = PlanToss(state.scene(), state.robot(), state.q(), options);
   PrintGrasp(c.session.out, plan.grasp, state.scene().game);
   PrintPlan(c.session.out, plan, state.robot(), state.scene().game);
   StorePlan(c.session, std::move(plan));
@@ -228,9 +256,15 @@ void PlanCommand(CommandContext& c) {
 
 void ShowPlanCommand(CommandContext& c) {
   const TossPlan& plan = RequireCurrentPlan(c.session);
-  const Game game = c.session.scene->scene().game;
+  const SceneState& state = *c.session.scene;
+  const Game game = state.scene().game;
   PrintGrasp(c.session.out, plan.grasp, game);
-  PrintPlan(c.session.out, plan, c.session.scene->robot(), game);
+  PrintPlan(c.session.out, plan, state.robot(), game);
+  try {
+    PrintReleaseMargin(c.session.out, PlanReleaseMargin(state.scene(), state.robot(), plan));
+  } catch (const PlanError& e) {
+    c.session.out << "release_margin: none (" << e.what() << ")\n";
+  }
 }
 
 void Execute(Session& session, bool ideal_grasp) {
@@ -340,15 +374,29 @@ void RegisterPlanCommands(CommandTable& table) {
                      kPlanOptionsHelp,
              .handler = PlanThrowCommand});
   table.Add({.name = "plan",
-             .options = PlanOptionSpecs(),
+             .options = [] {
+               std::vector<OptionSpec> o = PlanOptionSpecs();
+               o.push_back({.name = "--robust", .takes_value = false});
+               return o;
+             }(),
              .summary = "plan everything: grasp, throw, release and follow-through",
-             .help = std::string("'plan grasp' then 'plan throw'.\n") + kPlanOptionsHelp,
+             .help = std::string("'plan grasp' then 'plan throw'.\n"
+                                 "--robust: plan every candidate release the strategy would try (the circular\n"
+                                 "throw's release heights x circle radii, the sampled throw's search from 4 seeds)\n"
+                                 "as a whole toss, and keep the one with the largest release margin in ms of\n"
+                                 "timing (as 'show plan' prints it); prints the candidates and the margin too.\n") +
+                     kPlanOptionsHelp,
              .handler = PlanCommand});
   table.Add({.name = "show plan",
-             .summary = "the plan's segments, release state and predicted landing",
+             .summary = "the plan's segments, release state, predicted landing and release margin",
              .help = "Prints the grasp, the segments (phase, start and end time in s), the throw (circle or\n"
                      "sampling statistics), the planned release state, and the landing the simulator's\n"
-                     "discrete flight predicts from it (point and error at the peg-top height).",
+                     "discrete flight predicts from it (point and error at the peg-top height). Then the\n"
+                     "release margin: the landing tolerance (hole radius - peg radius, narrowed by the\n"
+                     "thrown object's tilt at the crossing) less the planned error, against the landing\n"
+                     "point's shift per ms of release timing (the state along the plan's trajectory 1 ms\n"
+                     "early and late, the worse) and per mm/s of release velocity (the worst direction):\n"
+                     "'release_margin: X ms of release timing, Y mm of landing, Z mm/s of release velocity'.",
              .handler = ShowPlanCommand});
   table.Add({.name = "execute",
              .options = {{.name = "--ideal-grasp", .takes_value = false}},

@@ -25,7 +25,7 @@ TossTrialResult RunTossTrial(const Scene& scene, const RobotModel& robot, const 
   TossTrialResult result;
   TossPlan plan;
   try {
-    plan = PlanToss(scene, robot, q_start, setup.plan);
+    plan = setup.robust ? PlanRobustToss(scene, robot, q_start, setup.plan) : PlanToss(scene, robot, q_start, setup.plan);
   } catch (const PlanError& e) {
     result.status = TrialStatus::kPlanFailed;
     result.error = e.what();

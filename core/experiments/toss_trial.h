@@ -13,6 +13,7 @@
 #include "core/experiments/perturbation.h"
 #include "core/model/robot_model.h"
 #include "core/physics/world_setup.h"
+#include "core/planning/robust_release.h"
 #include "core/planning/toss_plan.h"
 #include "core/scene/scene.h"
 
@@ -23,6 +24,7 @@ struct TossTrialSetup {
   std::optional<double> gripper_force_N;  // the fingers' force limit; nullopt: the scene's
   TossPlanOptions plan;                   // the time step is the scene's (Scene::simulation)
   ExecutionOptions execution;             // ideal_grasp, landing timeout
+  bool robust = false;  // plan with PlanRobustToss (the largest release margin) instead of PlanToss
   // The world's errors after planning (perturbation.h): the plan is made without them.
   Perturbation perturbation;
 };

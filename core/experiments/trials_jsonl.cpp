@@ -298,6 +298,7 @@ std::string TrialsSetupFingerprint(const Scene& scene, const TossTrialSetup& set
        << ' ' << ShortestText(simulation.gripper_speed_mps) << ' ' << ShortestText(simulation.gripper_open_speed_mps) << ' '
        << setup.execution.ideal_grasp;
   Mix(hash, plan.str());
+  if (setup.robust) Mix(hash, "robust");  // only then: the fingerprints of runs before it are kept
   char text[17];
   std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
   return text;
