@@ -32,6 +32,8 @@ std::mt19937_64 KeyGenerator(std::uint64_t seed, std::size_t index, PerturbKey k
   return std::mt19937_64(SplitMix64(key_seed ^ static_cast<std::uint64_t>(index)));
 }
 
+}  // namespace
+
 double FingerEffortLimit_N(const RobotModel& robot) {
   double limit = std::numeric_limits<double>::infinity();
   for (const Joint& joint : robot.joints()) {
@@ -39,8 +41,6 @@ double FingerEffortLimit_N(const RobotModel& robot) {
   }
   return limit;
 }
-
-}  // namespace
 
 const std::vector<PerturbKeyInfo>& PerturbKeys() {
   // Fractions at most 33 %: 1 - 3 sigma stays positive.

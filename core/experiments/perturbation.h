@@ -73,6 +73,9 @@ double PerturbationSize(PerturbKey key, const Perturbation& p, const PerturbSpec
 // The key's value(s) in its unit: one for most keys, x and y for the target, one per joint.
 std::vector<double> PerturbationValues(PerturbKey key, const Perturbation& p);
 
+// The smallest effort limit of the robot's prismatic (finger) joints; infinity without any.
+double FingerEffortLimit_N(const RobotModel& robot);
+
 // The scene and setup a perturbed toss executes in (after planning on the nominal ones): the target
 // moved, the thrown object's mass and friction scaled (its friction override, if any, else the
 // scene's), the grip force scaled from the setup's (else the scene's) and capped at the fingers'

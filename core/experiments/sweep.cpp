@@ -63,6 +63,15 @@ Range RangeOf(SweepParameter p) {
     case SweepParameter::kPegAzimuthDeg:
     case SweepParameter::kRingAzimuthDeg:
       return {-360.0, 360.0, false};
+    case SweepParameter::kReleaseDelayMs:
+    case SweepParameter::kJointOffsetMrad:
+      return {-150.0, 150.0, false};
+    case SweepParameter::kPegMm:
+      return {-300.0, 300.0, false};
+    case SweepParameter::kMassPct:
+    case SweepParameter::kFrictionPct:
+    case SweepParameter::kGripPct:
+      return {-100.0, 100.0, true};  // the factor stays > 0
     case SweepParameter::kProfile:
       break;
   }
@@ -78,15 +87,6 @@ void CheckRange(SweepParameter p, double value, const std::string& where) {
       << ShortestText(value);
     throw InputError(m.str());
   }
-}
-
-// The smallest effort limit of the robot's prismatic (finger) joints; infinity without any.
-double FingerEffortLimit_N(const RobotModel& robot) {
-  double limit = std::numeric_limits<double>::infinity();
-  for (const Joint& joint : robot.joints()) {
-    if (joint.type == JointType::kPrismatic) limit = std::min(limit, joint.limits.effort);
-  }
-  return limit;
 }
 
 }  // namespace
@@ -108,6 +108,17 @@ const std::vector<SweepParameterInfo>& SweepParameters() {
        "game peg_into_ring: the ring's horizontal distance from the base, along its current direction"},
       {SweepParameter::kRingAzimuthDeg, "ring_azimuth_deg", "deg",
        "game peg_into_ring: the ring's azimuth about the base, its distance kept"},
+      {SweepParameter::kReleaseDelayMs, "release_delay_ms", "ms",
+       "after planning: the fingers' open command late by this (negative: early)"},
+      {SweepParameter::kPegMm, "peg_mm", "mm",
+       "after planning: the target moved away from the robot base by this (negative: towards it)"},
+      {SweepParameter::kMassPct, "mass_pct", "%", "after planning: the thrown object's mass x (1 + pct/100)"},
+      {SweepParameter::kFrictionPct, "friction_pct", "%",
+       "after planning: the thrown object's sliding friction x (1 + pct/100)"},
+      {SweepParameter::kGripPct, "grip_pct", "%",
+       "after planning: the fingers' force limit x (1 + pct/100), capped at their effort limit"},
+      {SweepParameter::kJointOffsetMrad, "joint_offset_mrad", "mrad",
+       "after planning: every arm joint's controller reference biased by this"},
   };
   return kParameters;
 }
@@ -219,7 +230,8 @@ void CheckSweepValue(SweepParameter parameter, const SweepValue& value, const Sc
     }
   }
   if (parameter == SweepParameter::kPegDistance || parameter == SweepParameter::kRingDistance ||
-      parameter == SweepParameter::kPegAzimuthDeg || parameter == SweepParameter::kRingAzimuthDeg) {
+      parameter == SweepParameter::kPegAzimuthDeg || parameter == SweepParameter::kRingAzimuthDeg ||
+      parameter == SweepParameter::kPegMm) {
     if (OffsetFromBase(scene, TargetPosition(scene)).distance_m < 1e-9) {
       throw InputError(std::string(Info(parameter).name) + ": the " + TargetObjectName(scene.game) +
                        " stands on the robot base's axis, so it has no direction to move along");
@@ -260,6 +272,26 @@ void ApplySweepValue(SweepParameter parameter, const SweepValue& value, Scene& s
       MoveTarget(scene, offset);
       break;
     }
+    case SweepParameter::kReleaseDelayMs:
+      setup.perturbation.release_delay_s = 1e-3 * value.number;
+      break;
+    case SweepParameter::kPegMm: {
+      const double azimuth_rad = OffsetFromBase(scene, TargetPosition(scene)).azimuth_rad;
+      setup.perturbation.target_offset_m = 1e-3 * value.number * Eigen::Vector2d(std::cos(azimuth_rad), std::sin(azimuth_rad));
+      break;
+    }
+    case SweepParameter::kMassPct:
+      setup.perturbation.mass_factor = 1.0 + 0.01 * value.number;
+      break;
+    case SweepParameter::kFrictionPct:
+      setup.perturbation.friction_factor = 1.0 + 0.01 * value.number;
+      break;
+    case SweepParameter::kGripPct:
+      setup.perturbation.grip_force_factor = 1.0 + 0.01 * value.number;
+      break;
+    case SweepParameter::kJointOffsetMrad:
+      setup.perturbation.joint_offset_rad = Eigen::VectorXd::Constant(1, 1e-3 * value.number);
+      break;
   }
 }
 

@@ -24,6 +24,13 @@ enum class SweepParameter {
   kPegAzimuthDeg,    // the peg's azimuth about the base (deg from the base's x axis), distance kept
   kRingDistance,     // peg_into_ring: the ring's distance from the base, m
   kRingAzimuthDeg,   // peg_into_ring: the ring's azimuth about the base, deg
+  // The world's errors after planning (perturbation.h), each alone at the value given:
+  kReleaseDelayMs,   // the open command late by this, ms (negative: early)
+  kPegMm,            // the target moved away from the base by this, mm (negative: towards it)
+  kMassPct,          // the thrown object's mass x (1 + pct/100)
+  kFrictionPct,      // its sliding friction x (1 + pct/100)
+  kGripPct,          // the fingers' force limit x (1 + pct/100)
+  kJointOffsetMrad,  // every arm joint's reference biased by this, mrad
 };
 
 struct SweepParameterInfo {
