@@ -36,10 +36,10 @@ const char* const kExperimentOptionsHelp =
     "--ideal-grasp: weld the thrown object to the hand until the release (as 'execute\n"
     "--ideal-grasp'); --robust: plan each toss as 'plan --robust' does (the release with the largest\n"
     "margin; a whole plan per candidate); --threads N: run on N threads (default: every core; the\n"
-    "numbers are the same for any N). Each toss plans and executes in a world of its own, built like the shell's: the\n"
-    "scene as posed now, 'set timestep', 'set solver ...', 'set control ...' and 'set friction'.\n"
-    "The fingers squeeze with the scene's gripper_force_limit ('set gripper force' changes only the\n"
-    "live world). The plan options are 'plan's:\n";
+    "numbers are the same for any N). Each toss plans and executes in a world of its own, built\n"
+    "like the shell's: the scene as posed now, 'set timestep', 'set solver ...', 'set control ...'\n"
+    "and 'set friction'. The fingers squeeze with the scene's gripper_force_limit ('set gripper\n"
+    "force' changes only the live world). The plan options are 'plan's:\n";
 
 // The setup the shell's own plan + execute would use.
 TossTrialSetup SetupFromArgs(const Session& session, const Args& args) {
@@ -459,7 +459,7 @@ std::string SweepParameterHelp() {
 std::string PerturbKeyHelp() {
   std::ostringstream text;
   for (const PerturbKeyInfo& info : PerturbKeys()) {
-    text << "  " << Pad(std::string(info.name) + " (<= " + Fixed(info.max_sigma, 0) + ")", 24) << info.description << "\n";
+    text << "  " << Pad(std::string(info.name) + " (<= " + Fixed(info.max_sigma, 0) + ")", 27) << info.description << "\n";
   }
   return text.str();
 }
