@@ -65,11 +65,12 @@ enum class PlanFailure {
   kNoTrajectory,        // the optimiser found no trajectory, or its result missed the release state
   kTimeBudget,
   kAirUnreachable,     // the air keeps the thrown body from the goal (it floats, or needs too fast a release)
+  kBeyondEnvelope,     // further than the joint speed limits can throw (core/planning/throw_envelope.h)
 };
 
 // Short names: "other", "clearance", "goal too close", "goal too high", "release out of reach",
 // "joint acceleration limit", "joint velocity limit", "no room to stop", "joint position limit",
-// "no trajectory found", "time budget", "unreachable through air".
+// "no trajectory found", "time budget", "unreachable through air", "beyond throwing envelope".
 constexpr const char* PlanFailureName(PlanFailure failure) {
   switch (failure) {
     case PlanFailure::kOther: return "other";
@@ -84,6 +85,7 @@ constexpr const char* PlanFailureName(PlanFailure failure) {
     case PlanFailure::kNoTrajectory: return "no trajectory found";
     case PlanFailure::kTimeBudget: return "time budget";
     case PlanFailure::kAirUnreachable: return "unreachable through air";
+    case PlanFailure::kBeyondEnvelope: return "beyond throwing envelope";
   }
   return "other";
 }

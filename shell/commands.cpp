@@ -13,6 +13,7 @@ CommandTable BuildCommandTable() {
   RegisterPlanCommands(table);
   RegisterSlipCommands(table);
   RegisterPlotCommands(table);
+  RegisterEnvelopeCommands(table);
   RegisterExperimentCommands(table);
   RegisterCollisionCommands(table);
   RegisterExportCommands(table);

@@ -15,6 +15,7 @@ void RegisterIkCommands(CommandTable& table);          // ik, diffik
 void RegisterPlanCommands(CommandTable& table);        // plan ..., show plan, execute, toss, report, export ...
 void RegisterSlipCommands(CommandTable& table);        // analyze slip, export slip
 void RegisterPlotCommands(CommandTable& table);        // plot circle|flight|joints|reach|slip|sweep|trials, analyze reach
+void RegisterEnvelopeCommands(CommandTable& table);    // analyze envelope
 void RegisterExperimentCommands(CommandTable& table);  // sweep, trials
 void RegisterCollisionCommands(CommandTable& table);   // show collisions
 void RegisterExportCommands(CommandTable& table);      // export trajectory, export log, export replay

@@ -111,7 +111,8 @@ void AnalyzeReachCommand(CommandContext& c) {
   const SceneState& state = c.session.RequireScene();
   const Scene& scene = state.scene();
   ReachOptions options;
-  options.grid = DefaultReachGrid(scene);
+  // Out to the throwing envelope's bound unless the distances are given (the bound costs a second).
+  options.grid = c.args.has("--distance") ? DefaultReachGrid(scene) : DefaultReachGrid(scene, state.robot());
   if (c.args.has("--distance")) {
     const std::vector<double> v = c.args.numbers("--distance");
     options.grid.distance_min_m = v[0];
@@ -219,6 +220,12 @@ void AnalyzeReachCommand(CommandContext& c) {
     }
     out << " at azimuth " << Deg(nearest_azimuth) << " deg\n";
   }
+  for (const EnvelopeBound& b : map.envelope) {
+    if (b.azimuth_rad != nearest_azimuth) continue;
+    out << "reach.envelope_bound_m: " << Fixed(b.bound_m, 3) << " at azimuth " << Deg(nearest_azimuth)
+        << " deg (joint speed limits alone)\n";
+    break;
+  }
   if (map.cancelled) out << "reach.cancelled: yes (cells not run say 'not run')\n";
   const bool interrupted = map.cancelled;
   const std::size_t cells = map.cells.size();
@@ -260,8 +267,9 @@ void RegisterPlotCommands(CommandTable& table) {
              .args = file,
              .summary = "draw the last reach map from above, one panel per strategy, as SVG",
              .help = "Each grid cell of 'analyze reach' as its patch of the polar grid, green where the\n"
-                     "strategy hits a peg there, else coloured by why not; the robot base, the platform and\n"
-                     "the scene's peg. FILE must end in .svg.",
+                     "strategy hits a peg there, else coloured by why not; the robot base, the platform,\n"
+                     "the scene's peg, and the throwing envelope's bound ('analyze envelope') as a dashed\n"
+                     "curve. FILE must end in .svg.",
              .handler = PlotReachCommand});
   table.Add({.name = "plot slip",
              .args = file,
@@ -300,11 +308,13 @@ void RegisterPlotCommands(CommandTable& table) {
                      "A cell is ok when the plan keeps every joint limit and its predicted landing lies\n"
                      "within 1 mm of the peg-top centre; else the planner's reason, in short. The sampled\n"
                      "strategy gets 4 optimisations and 150 samples per cell and no time budget.\n"
-                     "Defaults: --strategy both, --distance 0.3 1.3 11 (m from the base axis),\n"
+                     "Defaults: --strategy both, --distance from 0.3 m every 0.1 m out to the throwing\n"
+                     "envelope's bound at the peg's azimuth ('analyze envelope'; m from the base axis),\n"
                      "--azimuth (the peg's azimuth -60 and +60) 7 (deg from the base's +x), --threads: every\n"
                      "core. The result does not depend on the thread count. Prints one row per cell (x, y,\n"
                      "distance, azimuth, each strategy's result), then per strategy the reachable cells,\n"
-                     "the outcomes and the reachable distance band at the grid azimuth nearest the peg's.\n"
+                     "the outcomes and the reachable distance band at the grid azimuth nearest the peg's,\n"
+                     "and the envelope's bound there.\n"
                      "--reasons also prints the planner's whole message for every cell that is not ok.\n"
                      "'plot reach FILE.svg' draws it.",
              .handler = AnalyzeReachCommand});

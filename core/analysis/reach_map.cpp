@@ -1,5 +1,6 @@
 #include "core/analysis/reach_map.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -34,6 +35,18 @@ ReachGrid DefaultReachGrid(const Scene& scene) {
   grid.azimuth_min_rad = (centre_deg - 60.0) * kRadPerDeg;
   grid.azimuth_max_rad = (centre_deg + 60.0) * kRadPerDeg;
   grid.azimuth_steps = 7;
+  return grid;
+}
+
+ReachGrid DefaultReachGrid(const Scene& scene, const RobotModel& robot) {
+  ReachGrid grid = DefaultReachGrid(scene);
+  const double centre = 0.5 * (grid.azimuth_min_rad + grid.azimuth_max_rad);
+  const double bound_m =
+      ComputeThrowEnvelope(robot, SceneEnvelopeProblem(scene, robot), {centre}).bounds.front().bound_m;
+  const double step_m = 0.1;
+  const int steps = static_cast<int>(std::ceil((bound_m - grid.distance_min_m) / step_m - 1e-9)) + 1;
+  grid.distance_steps = std::clamp(steps, 2, 200);
+  grid.distance_max_m = grid.distance_min_m + step_m * (grid.distance_steps - 1);
   return grid;
 }
 
@@ -98,6 +111,24 @@ ReachMap ComputeReachMap(const Scene& scene, const RobotModel& robot, const Eige
       cell.results.assign(options.strategies.size(), ReachResult{false, "not run", "", std::nan("")});
       map.cells.push_back(std::move(cell));
     }
+  }
+
+  if (options.envelope) {
+    // Every grid azimuth, each interval cut to 5° or less, and half a step (5° alone) beyond the ends.
+    const double max_step = 5.0 * kRadPerDeg;
+    std::vector<double> azimuths;
+    const double half = g.azimuth_steps > 1 ? 0.5 * (g.azimuth_max_rad - g.azimuth_min_rad) / (g.azimuth_steps - 1) : max_step;
+    auto span = [&](double a0, double a1, bool last) {
+      const int pieces = std::max(1, static_cast<int>(std::ceil((a1 - a0) / max_step - 1e-9)));
+      for (int k = 0; k < pieces + (last ? 1 : 0); ++k) azimuths.push_back(a0 + (a1 - a0) * k / pieces);
+    };
+    span(g.azimuth_min_rad - half, g.azimuth_min_rad, false);
+    for (int ia = 0; ia + 1 < g.azimuth_steps; ++ia) {
+      span(GridValue(g.azimuth_min_rad, g.azimuth_max_rad, g.azimuth_steps, ia),
+           GridValue(g.azimuth_min_rad, g.azimuth_max_rad, g.azimuth_steps, ia + 1), false);
+    }
+    span(g.azimuth_max_rad, g.azimuth_max_rad + half, true);
+    map.envelope = ComputeThrowEnvelope(robot, SceneEnvelopeProblem(scene, robot), azimuths, options.envelope_options).bounds;
   }
 
   // The grasp depends on the thrown object and the platform only: plan it once.

@@ -14,6 +14,7 @@
 
 #include "core/parallel/parallel_work.h"
 #include "core/model/robot_model.h"
+#include "core/planning/throw_envelope.h"
 #include "core/planning/toss_plan.h"
 #include "core/scene/scene.h"
 
@@ -31,6 +32,9 @@ struct ReachGrid {
 
 // The default grid: 0.3 to 1.3 m every 0.1 m, the scene's target azimuth ± 60° every 20°.
 ReachGrid DefaultReachGrid(const Scene& scene);
+// The same with its distances out to the throwing envelope's bound at the target's azimuth
+// (throw_envelope.h, default options), rounded up to the 0.1 m step.
+ReachGrid DefaultReachGrid(const Scene& scene, const RobotModel& robot);
 // Throws InputError for a grid that is not finite, has min > max, steps < 1 (or > 200), a range
 // with one step whose ends differ, or distances <= 0.
 void ValidateReachGrid(const ReachGrid& grid);
@@ -42,6 +46,10 @@ struct ReachOptions {
   std::vector<ThrowStrategy> strategies = {ThrowStrategy::kCircular, ThrowStrategy::kSampled};
   TossPlanOptions plan;            // strategy is set per column; the rest as given
   double hit_tolerance_m = 0.001;  // predicted landing to the goal
+  // The throwing envelope's bound is computed over the grid's azimuths (every 5° or finer, half a
+  // step beyond each end) for the map's drawing; false: not computed.
+  bool envelope = true;
+  ThrowEnvelopeOptions envelope_options;
 };
 
 // The sampled planner's options for a reach map: fewer tries and samples than a single plan (a
@@ -71,6 +79,9 @@ struct ReachMap {
   double base_yaw_rad = 0.0;
   std::vector<ReachCell> cells;  // azimuth-major: cell (i_az, i_d) at i_az * distance_steps + i_d
   bool cancelled = false;        // work stopped early: cells not run have category "not run"
+  // The throwing envelope's bound at increasing azimuths over the grid (every grid azimuth among
+  // them); empty when not asked for (ReachOptions::envelope).
+  std::vector<EnvelopeBound> envelope;
   int Reachable(std::size_t strategy_index) const;
 };
 

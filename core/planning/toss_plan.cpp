@@ -10,6 +10,7 @@
 #include "core/kinematics/kinematics.h"
 #include "core/physics/ring_shape.h"
 #include "core/planning/plan_clearance.h"
+#include "core/planning/throw_envelope.h"
 #include "core/planning/transit_planner.h"
 #include "core/text/number_text.h"
 
@@ -660,6 +661,13 @@ TossPlan AssembleTossPlan(const Scene& scene, const RobotModel& robot, const Eig
 
 TossPlan PlanThrowAndAssemble(const Scene& scene, const RobotModel& robot, const Eigen::VectorXd& q_start,
                               const GraspPlan& grasp, const TossPlanOptions& options) {
+  // A goal the joint speed limits cannot throw to is said as such, not as the planners' failure.
+  // Not with ignore_limits (the speed limits may be broken), nor in air (buoyancy lightens the
+  // throw; the bound is the vacuum's).
+  if (!options.ignore_limits && !scene.air.enabled) {
+    const EnvelopeCheck check = CheckThrowEnvelope(robot, SceneEnvelopeProblem(scene, robot), ThrowGoal(scene));
+    if (check.beyond) throw PlanError(PlanFailure::kBeyondEnvelope, check.message);
+  }
   std::vector<GraspStyle> styles;
   if (options.grasp_style) {
     styles = {*options.grasp_style};

@@ -16,6 +16,8 @@ double HalfSpacing(double min, double max, int steps, double alone) {
 
 }  // namespace
 
+const char* const kEnvelopeColour = "#b2182b";
+
 std::string ReachCategoryColour(const std::string& category) {
   static const std::pair<const char*, const char*> kColours[] = {
       {"ok", "#2ca02c"},
@@ -30,6 +32,7 @@ std::string ReachCategoryColour(const std::string& category) {
       {"landing miss", "#bcbd22"},
       {"breaks a limit", "#ff9896"},
       {"clearance", "#000080"},
+      {"beyond throwing envelope", "#dadaeb"},
       {"not run", "#ffffff"},
   };
   for (const auto& [name, colour] : kColours) {
@@ -93,6 +96,15 @@ Figure ReachFigure(const Scene& scene, const ReachMap& map) {
       footprint.push_back({p.x(), p.y()});
     }
     panel.polygons.push_back({.points = footprint, .stroke = "#8d6e63", .fill = "#d8c6a0", .label = "platform"});
+    if (!map.envelope.empty()) {
+      LineSeries bound{.label = "throwing envelope (speed limits)", .colour = kEnvelopeColour, .width_px = 2.0,
+                       .dash = Dash::kDashed};
+      for (const EnvelopeBound& b : map.envelope) {
+        const double a = b.azimuth_rad + map.base_yaw_rad;
+        bound.points.push_back({map.p_base_W.x() + b.bound_m * std::cos(a), map.p_base_W.y() + b.bound_m * std::sin(a)});
+      }
+      panel.lines.push_back(std::move(bound));
+    }
     MarkerSeries cells{.label = "", .colour = "#000000", .shape = MarkerShape::kCircle, .size_px = 2.5};
     for (const ReachCell& c : map.cells) cells.points.push_back({c.p_target_W.x(), c.p_target_W.y()});
     panel.markers.push_back(std::move(cells));

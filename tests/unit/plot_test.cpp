@@ -405,6 +405,48 @@ TEST(ReachFigureTest, CellsHaveTheirResultsColourWhereTheyAre) {
   EXPECT_NE(ReachCategoryColour("ok"), ReachCategoryColour("joint velocity limit"));
 }
 
+// The throwing envelope's bound is drawn as a curve at its radius over the azimuths it has, in its
+// own colour, and only where the map has one.
+TEST(ReachFigureTest, TheEnvelopeCurveLiesAtItsBound) {
+  const LoadedScene loaded = LoadSceneFile(kScenePath);
+  ReachMap map;
+  map.grid = {.distance_min_m = 0.5, .distance_max_m = 0.9, .distance_steps = 3, .azimuth_min_rad = M_PI / 3,
+              .azimuth_max_rad = 2 * M_PI / 3, .azimuth_steps = 2};
+  map.strategies = {ThrowStrategy::kCircular};
+  for (int ia = 0; ia < 2; ++ia) {
+    ReachCell c;
+    c.distance_m = 0.7;
+    c.azimuth_rad = M_PI / 3 * (1 + ia);
+    c.p_target_W = Eigen::Vector3d(0.7 * std::cos(c.azimuth_rad), 0.7 * std::sin(c.azimuth_rad), 0.125);
+    c.results = {ReachResult{true, "ok", "", 0.0}};
+    map.cells.push_back(c);
+  }
+  const Rgb colour = Hex(kEnvelopeColour);
+  auto curve_pixels = [&](const ReachMap& m) {
+    const Figure figure = ReachFigure(loaded.scene, m);
+    const PanelLayout L = Layout(figure).panels[0];
+    Raster raster(RenderSvg(figure));
+    int n = 0;
+    for (int k = 0; k <= 20; ++k) {
+      const double a = M_PI / 4 + (M_PI / 2) * k / 20;
+      const double x = L.PixelX(1.5 * std::cos(a)), y = L.PixelY(1.5 * std::sin(a));
+      n += raster.Count(colour, x - 3, y - 3, x + 3, y + 3);
+    }
+    return n;
+  };
+  {
+    Raster raster(RenderSvg(ReachFigure(loaded.scene, map)));
+    EXPECT_EQ(raster.Count(colour, 0, 0, raster.width(), raster.height()), 0);  // no curve, no such colour
+  }
+  for (int k = 0; k <= 18; ++k) {
+    EnvelopeBound b;
+    b.azimuth_rad = M_PI / 4 + (M_PI / 2) * k / 18;
+    b.bound_m = 1.5;
+    map.envelope.push_back(b);
+  }
+  EXPECT_GT(curve_pixels(map), 100);  // a dashed 2 px line through every one of the 21 boxes
+}
+
 // With RINGTOSS_PLOT_DIR set, the SVGs the tests rasterise are written there too, to look at.
 std::string Dumped(const std::string& name, const std::string& svg) {
   if (const char* dir = std::getenv("RINGTOSS_PLOT_DIR")) std::ofstream(std::string(dir) + "/" + name + ".svg") << svg;

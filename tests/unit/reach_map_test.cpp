@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -159,7 +160,8 @@ TEST(ReachMapTest, EveryFailureCodeHasItsOwnName) {
   const PlanFailure all[] = {PlanFailure::kOther,         PlanFailure::kClearance,         PlanFailure::kGoalTooClose,
                              PlanFailure::kGoalTooHigh,   PlanFailure::kOutOfReach,        PlanFailure::kAccelerationLimit,
                              PlanFailure::kVelocityLimit, PlanFailure::kNoRoomToStop,      PlanFailure::kPositionLimit,
-                             PlanFailure::kNoTrajectory,  PlanFailure::kTimeBudget,        PlanFailure::kAirUnreachable};
+                             PlanFailure::kNoTrajectory,  PlanFailure::kTimeBudget,        PlanFailure::kAirUnreachable,
+                             PlanFailure::kBeyondEnvelope};
   for (PlanFailure a : all) {
     for (PlanFailure b : all) {
       if (a != b) {
@@ -167,6 +169,34 @@ TEST(ReachMapTest, EveryFailureCodeHasItsOwnName) {
       }
     }
   }
+}
+
+// The planners' throws against the throwing envelope: every reachable cell lies inside the bound at
+// its azimuth, and the map's curve holds every grid azimuth, in order, half a step beyond each end.
+TEST(ReachMapTest, PlannedLandingsStayInsideTheEnvelope) {
+  const LoadedScene loaded = LoadSceneFile(kScenePath);
+  const Scene& scene = loaded.scene;
+  const ReachGrid grid{.distance_min_m = 0.6, .distance_max_m = 0.9, .distance_steps = 3,
+                       .azimuth_min_rad = 80 * kDeg, .azimuth_max_rad = 100 * kDeg, .azimuth_steps = 2};
+  ReachOptions options = Options(grid, {ThrowStrategy::kCircular, ThrowStrategy::kSampled});
+  options.envelope_options.samples = 1000;
+  const ReachMap map =
+      ComputeReachMap(scene, loaded.robot, InitialPositions(scene, loaded.robot), options, WorkControl{.threads = 2});
+  ASSERT_GE(map.envelope.size(), 3u);
+  EXPECT_NEAR(map.envelope.front().azimuth_rad, 70 * kDeg, 1e-12);
+  EXPECT_NEAR(map.envelope.back().azimuth_rad, 110 * kDeg, 1e-12);
+  int reachable = 0;
+  for (const ReachCell& cell : map.cells) {
+    const auto at = std::find_if(map.envelope.begin(), map.envelope.end(),
+                                 [&](const EnvelopeBound& b) { return b.azimuth_rad == cell.azimuth_rad; });
+    ASSERT_NE(at, map.envelope.end()) << cell.azimuth_rad;
+    for (const ReachResult& r : cell.results) {
+      if (!r.reachable) continue;
+      ++reachable;
+      EXPECT_LT(cell.distance_m, at->bound_m);
+    }
+  }
+  EXPECT_GE(reachable, 4);  // both strategies reach the default peg's neighbourhood
 }
 
 }  // namespace
