@@ -326,7 +326,7 @@ EnvelopeCheck CheckThrowEnvelope(const RobotModel& robot, const EnvelopeProblem&
   check.bound_m = envelope.bounds[0].bound_m;
   if (check.distance_m <= (1.0 + kEnvelopeMargin) * check.bound_m) return check;
   check.beyond = true;
-  check.message = "the goal " + FixedText(check.distance_m, 3) + " m from the base is beyond the throwing envelope's bound " +
+  check.message = "target " + FixedText(check.distance_m, 3) + " m from the base is beyond the throwing envelope's bound " +
                   FixedText(check.bound_m, 3) + " m at azimuth " + FixedText(check.azimuth_rad * 180.0 / kPi, 1) +
                   " deg (joint speed limits alone, " + ShortestText(100.0 * kEnvelopeMargin) + " % margin)";
   return check;

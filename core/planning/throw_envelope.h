@@ -92,9 +92,10 @@ ThrowEnvelope ComputeThrowEnvelope(const RobotModel& robot, const EnvelopeProble
 // plan's check: the relative margin above the bound before a target counts as beyond it.
 inline constexpr double kEnvelopeMargin = 0.05;
 
-// "" when the goal p_goal_W may be within the envelope at its azimuth, else why not ("the goal
-// 2.310 m from the base is beyond the throwing envelope's bound 1.870 m at azimuth 90.0 deg").
-// Stops at the first sample that reaches within the margin, so a goal inside costs little.
+// Whether the goal p_goal_W lies beyond the bound at its azimuth by more than the margin, and then
+// a message ("target 3.000 m from the base is beyond the throwing envelope's bound 2.551 m at
+// azimuth 90.0 deg ..."). Stops at the first sample that reaches the goal within the margin, so a
+// goal inside costs a few samples; one beyond costs the whole bound at its azimuth.
 struct EnvelopeCheck {
   bool beyond = false;
   double distance_m = 0.0;

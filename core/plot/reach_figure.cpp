@@ -16,7 +16,7 @@ double HalfSpacing(double min, double max, int steps, double alone) {
 
 }  // namespace
 
-const char* const kEnvelopeColour = "#b2182b";
+const char* const kEnvelopeColour = "#000000";  // black: it crosses patches of every colour
 
 std::string ReachCategoryColour(const std::string& category) {
   static const std::pair<const char*, const char*> kColours[] = {
@@ -97,7 +97,7 @@ Figure ReachFigure(const Scene& scene, const ReachMap& map) {
     }
     panel.polygons.push_back({.points = footprint, .stroke = "#8d6e63", .fill = "#d8c6a0", .label = "platform"});
     if (!map.envelope.empty()) {
-      LineSeries bound{.label = "throwing envelope (speed limits)", .colour = kEnvelopeColour, .width_px = 2.0,
+      LineSeries bound{.label = "throwing envelope (speed limits)", .colour = kEnvelopeColour, .width_px = 2.5,
                        .dash = Dash::kDashed};
       for (const EnvelopeBound& b : map.envelope) {
         const double a = b.azimuth_rad + map.base_yaw_rad;

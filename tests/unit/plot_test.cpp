@@ -405,6 +405,17 @@ TEST(ReachFigureTest, CellsHaveTheirResultsColourWhereTheyAre) {
   EXPECT_NE(ReachCategoryColour("ok"), ReachCategoryColour("joint velocity limit"));
 }
 
+// With RINGTOSS_PLOT_DIR set, the SVGs the tests rasterise are written there too, to look at.
+std::string Dumped(const std::string& name, const std::string& svg) {
+  if (const char* dir = std::getenv("RINGTOSS_PLOT_DIR")) std::ofstream(std::string(dir) + "/" + name + ".svg") << svg;
+  return svg;
+}
+
+// Count of pixels near `colour` within r px of a data point of a panel.
+int HitsNear(const Raster& raster, const PanelLayout& L, double x, double y, double r_px, const Rgb& colour) {
+  return raster.Count(colour, L.PixelX(x) - r_px, L.PixelY(y) - r_px, L.PixelX(x) + r_px, L.PixelY(y) + r_px);
+}
+
 // The throwing envelope's bound is drawn as a curve at its radius over the azimuths it has, in its
 // own colour, and only where the map has one.
 TEST(ReachFigureTest, TheEnvelopeCurveLiesAtItsBound) {
@@ -422,10 +433,13 @@ TEST(ReachFigureTest, TheEnvelopeCurveLiesAtItsBound) {
     map.cells.push_back(c);
   }
   const Rgb colour = Hex(kEnvelopeColour);
+  // Pixels of the curve's colour in small boxes along the arc at 1.5 m, both figures on the same axes.
   auto curve_pixels = [&](const ReachMap& m) {
-    const Figure figure = ReachFigure(loaded.scene, m);
+    Figure figure = ReachFigure(loaded.scene, m);
+    figure.panels[0].x_range = Range{-2.0, 2.0};
+    figure.panels[0].y_range = Range{-0.5, 2.0};
     const PanelLayout L = Layout(figure).panels[0];
-    Raster raster(RenderSvg(figure));
+    Raster raster(Dumped(m.envelope.empty() ? "reach_without_envelope" : "reach_envelope", RenderSvg(figure)));
     int n = 0;
     for (int k = 0; k <= 20; ++k) {
       const double a = M_PI / 4 + (M_PI / 2) * k / 20;
@@ -434,28 +448,15 @@ TEST(ReachFigureTest, TheEnvelopeCurveLiesAtItsBound) {
     }
     return n;
   };
-  {
-    Raster raster(RenderSvg(ReachFigure(loaded.scene, map)));
-    EXPECT_EQ(raster.Count(colour, 0, 0, raster.width(), raster.height()), 0);  // no curve, no such colour
-  }
+  const int without = curve_pixels(map);
   for (int k = 0; k <= 18; ++k) {
     EnvelopeBound b;
     b.azimuth_rad = M_PI / 4 + (M_PI / 2) * k / 18;
     b.bound_m = 1.5;
     map.envelope.push_back(b);
   }
+  EXPECT_EQ(without, 0);
   EXPECT_GT(curve_pixels(map), 100);  // a dashed 2 px line through every one of the 21 boxes
-}
-
-// With RINGTOSS_PLOT_DIR set, the SVGs the tests rasterise are written there too, to look at.
-std::string Dumped(const std::string& name, const std::string& svg) {
-  if (const char* dir = std::getenv("RINGTOSS_PLOT_DIR")) std::ofstream(std::string(dir) + "/" + name + ".svg") << svg;
-  return svg;
-}
-
-// Count of pixels near `colour` within r px of a data point of a panel.
-int HitsNear(const Raster& raster, const PanelLayout& L, double x, double y, double r_px, const Rgb& colour) {
-  return raster.Count(colour, L.PixelX(x) - r_px, L.PixelY(y) - r_px, L.PixelX(x) + r_px, L.PixelY(y) + r_px);
 }
 
 TEST(ExperimentFigureTest, SweepMarksEachValueWhereItsLandingErrorIs) {

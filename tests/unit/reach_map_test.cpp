@@ -199,5 +199,21 @@ TEST(ReachMapTest, PlannedLandingsStayInsideTheEnvelope) {
   EXPECT_GE(reachable, 4);  // both strategies reach the default peg's neighbourhood
 }
 
+// A cell beyond the throwing envelope's bound (2.55 m at 90 deg on the default scene, 5 % margin)
+// gets its own category, without running a planner.
+TEST(ReachMapTest, ACellBeyondTheEnvelopeIsItsOwnCategory) {
+  const LoadedScene loaded = LoadSceneFile(kScenePath);
+  const ReachGrid grid{.distance_min_m = 3.0, .distance_max_m = 3.0, .distance_steps = 1,
+                       .azimuth_min_rad = 90 * kDeg, .azimuth_max_rad = 90 * kDeg, .azimuth_steps = 1};
+  const ReachMap map = ComputeReachMap(loaded.scene, loaded.robot, InitialPositions(loaded.scene, loaded.robot),
+                                       Options(grid, {ThrowStrategy::kCircular, ThrowStrategy::kSampled}),
+                                       WorkControl{.threads = 2});
+  for (const ReachResult& r : map.cells[0].results) {
+    EXPECT_EQ(r.category, PlanFailureName(PlanFailure::kBeyondEnvelope)) << r.reason;
+    EXPECT_NE(r.reason.find("target 3.000 m from the base is beyond the throwing envelope's bound"), std::string::npos)
+        << r.reason;
+  }
+}
+
 }  // namespace
 }  // namespace ringtoss
