@@ -416,6 +416,49 @@ int HitsNear(const Raster& raster, const PanelLayout& L, double x, double y, dou
   return raster.Count(colour, L.PixelX(x) - r_px, L.PixelY(y) - r_px, L.PixelX(x) + r_px, L.PixelY(y) + r_px);
 }
 
+// The throwing envelope's bound is drawn as a curve at its radius over the azimuths it has, in its
+// own colour, and only where the map has one.
+TEST(ReachFigureTest, TheEnvelopeCurveLiesAtItsBound) {
+  const LoadedScene loaded = LoadSceneFile(kScenePath);
+  ReachMap map;
+  map.grid = {.distance_min_m = 0.5, .distance_max_m = 0.9, .distance_steps = 3, .azimuth_min_rad = M_PI / 3,
+              .azimuth_max_rad = 2 * M_PI / 3, .azimuth_steps = 2};
+  map.strategies = {ThrowStrategy::kCircular};
+  for (int ia = 0; ia < 2; ++ia) {
+    ReachCell c;
+    c.distance_m = 0.7;
+    c.azimuth_rad = M_PI / 3 * (1 + ia);
+    c.p_target_W = Eigen::Vector3d(0.7 * std::cos(c.azimuth_rad), 0.7 * std::sin(c.azimuth_rad), 0.125);
+    c.results = {ReachResult{true, "ok", "", 0.0}};
+    map.cells.push_back(c);
+  }
+  const Rgb colour = Hex(kEnvelopeColour);
+  // Pixels of the curve's colour in small boxes along the arc at 1.5 m, both figures on the same axes.
+  auto curve_pixels = [&](const ReachMap& m) {
+    Figure figure = ReachFigure(loaded.scene, m);
+    figure.panels[0].x_range = Range{-2.0, 2.0};
+    figure.panels[0].y_range = Range{-0.5, 2.0};
+    const PanelLayout L = Layout(figure).panels[0];
+    Raster raster(Dumped(m.envelope.empty() ? "reach_without_envelope" : "reach_envelope", RenderSvg(figure)));
+    int n = 0;
+    for (int k = 0; k <= 20; ++k) {
+      const double a = M_PI / 4 + (M_PI / 2) * k / 20;
+      const double x = L.PixelX(1.5 * std::cos(a)), y = L.PixelY(1.5 * std::sin(a));
+      n += raster.Count(colour, x - 3, y - 3, x + 3, y + 3);
+    }
+    return n;
+  };
+  const int without = curve_pixels(map);
+  for (int k = 0; k <= 18; ++k) {
+    EnvelopeBound b;
+    b.azimuth_rad = M_PI / 4 + (M_PI / 2) * k / 18;
+    b.bound_m = 1.5;
+    map.envelope.push_back(b);
+  }
+  EXPECT_EQ(without, 0);
+  EXPECT_GT(curve_pixels(map), 100);  // a dashed 2 px line through every one of the 21 boxes
+}
+
 TEST(ExperimentFigureTest, SweepMarksEachValueWhereItsLandingErrorIs) {
   SweepResult sweep;
   sweep.parameter = SweepParameter::kFriction;
