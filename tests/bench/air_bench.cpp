@@ -51,16 +51,16 @@ Scene WithAir(const SceneState& state, bool on) {
 }
 
 // 3 m up, rising at 4.905 m/s and spinning: back at 3 m after 1 s in vacuum.
-RingState Throw() {
-  RingState s;
-  s.X_WRing.translation() = Eigen::Vector3d(-1.0, 0.0, 3.0);
-  s.v_WRing = Eigen::Vector3d(0.5, 0.2, 4.905);
-  s.w_WRing = Eigen::Vector3d(0.0, 0.0, 3.0);
+BodyState Throw() {
+  BodyState s;
+  s.X_WB.translation() = Eigen::Vector3d(-1.0, 0.0, 3.0);
+  s.v_WB = Eigen::Vector3d(0.5, 0.2, 4.905);
+  s.w_WB = Eigen::Vector3d(0.0, 0.0, 3.0);
   return s;
 }
 
 double TimeFlight(PhysicsWorld& world) {
-  world.SetRingState(Throw());
+  world.SetBodyState(SceneBody::kRing, Throw());
   const auto t0 = Clock::now();
   world.Step(kFlightSteps);
   return Seconds(t0, Clock::now());
@@ -73,15 +73,15 @@ void StepsPerSecond(const SceneState& state) {
   // Sanity: the air world flies as predicted, and not as the vacuum.
   const ThrownFlight flight = MakeThrownFlight(air);
   ReleaseState release;
-  release.X_WH = Throw().X_WRing;
-  release.v_W = Throw().v_WRing;
-  release.w_W = Throw().w_WRing;
+  release.X_WH = Throw().X_WB;
+  release.v_W = Throw().v_WB;
+  release.w_W = Throw().w_WB;
   const std::vector<FreeBodyState> predicted = ThrownAirStates(flight, release, kFlightSteps);
   TimeFlight(world_air);
   TimeFlight(world_vacuum);
-  const double gap_m = (world_air.ring_state().X_WRing.translation() - HeldOrigin(flight, predicted.back())).norm();
+  const double gap_m = (world_air.body_state(SceneBody::kRing).X_WB.translation() - HeldOrigin(flight, predicted.back())).norm();
   const double air_effect_m =
-      (world_air.ring_state().X_WRing.translation() - world_vacuum.ring_state().X_WRing.translation()).norm();
+      (world_air.body_state(SceneBody::kRing).X_WB.translation() - world_vacuum.body_state(SceneBody::kRing).X_WB.translation()).norm();
   std::printf("sanity: after %d steps the air world is %.3g m from the air flight predicted (%s), %.3g m from "
               "the vacuum world (%s)\n",
               kFlightSteps, gap_m, gap_m < 1e-6 ? "ok" : "FAILED", air_effect_m, air_effect_m > 1e-3 ? "ok" : "FAILED");
@@ -188,12 +188,12 @@ void BM_Step(benchmark::State& st, bool air_on) {
   const Scene scene = WithAir(state, air_on);
   PhysicsWorld world(scene, state.robot(), state.q(), PhysicsSettings{});
   int k = 0;
-  world.SetRingState(Throw());
+  world.SetBodyState(SceneBody::kRing, Throw());
   for (auto _ : st) {
     world.Step();
     if (++k == kFlightSteps) {
       st.PauseTiming();
-      world.SetRingState(Throw());
+      world.SetBodyState(SceneBody::kRing, Throw());
       k = 0;
       st.ResumeTiming();
     }

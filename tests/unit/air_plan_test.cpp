@@ -38,10 +38,10 @@ void ExpectPlanFliesAsLaunched(const SceneState& state, ThrowStrategy strategy) 
   EXPECT_GT(plan.throw_plan.air->vacuum_landing_error_m, 1e-5) << name;
 
   PhysicsWorld world(scene, state.robot(), state.q(), PhysicsSettings{});
-  RingState start;
-  start.X_WRing = plan.throw_plan.X_WHeld_release;
-  start.v_WRing = plan.throw_plan.v_release_W;
-  start.w_WRing = plan.throw_plan.w_release_W;
+  BodyState start;
+  start.X_WB = plan.throw_plan.X_WHeld_release;
+  start.v_WB = plan.throw_plan.v_release_W;
+  start.w_WB = plan.throw_plan.w_release_W;
   const LaunchReport launch = LaunchRing(world, scene, start, /*timeout_s=*/2.0);
   ASSERT_TRUE(launch.crossing && launch.predicted_crossing) << name;
   const double to_prediction_m = (plan.predicted.crossing->p_W - launch.predicted_crossing->p_W).norm();
