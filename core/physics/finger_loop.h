@@ -7,7 +7,9 @@
 // semi-implicit Euler, so an explicit force k e − c q̇ diverges once c h / m > 2: the Panda's
 // 15 g finger (40 N·s/m at 1 ms: 2.7) and the UR5e gripper's 20 g one (2.0) chattered at the force
 // limit after every release. The force is therefore taken implicit in the step's new position and
-// rate (the "stable PD" form): stable for any mass and step, and the same continuous loop.
+// rate (the "stable PD" form): stable for any mass and step, and the same continuous loop. The
+// controller takes it for an opening finger, which nothing blocks (a squeezing one keeps the
+// explicit spring, whose force the blocked finger must exert in full).
 
 #include <vector>
 

@@ -215,9 +215,16 @@ const Eigen::VectorXd& JointController::Efforts(const Eigen::VectorXd& q, const 
     const double max_close = gains_.gripper_speed_mps * h;
     const double max_open = gains_.gripper_open_speed_mps * h;
     finger_reference_q_ += std::clamp(q_cmd - finger_reference_q_, -max_close, max_open);
+    // Opening, nothing pushes back: the loop implicit in the step (finger_loop.h), which a light
+    // finger needs. Closing or squeezing, the explicit spring: blocked by the ring the finger
+    // does not move, and the implicit form would squeeze with only k e / (1 + (c h + k h²) / m).
     const FingerLoop loop = finger_loop(h);
+    const bool opening = q_cmd >= finger_reference_q_;
     for (const int k : {gripper_->left, gripper_->right}) {
-      const double force = tau_(k) + FingerLoopForce(loop, finger_reference_q_, q(k), qd(k));
+      const double loop_force = opening ? FingerLoopForce(loop, finger_reference_q_, q(k), qd(k))
+                                        : gains_.finger_stiffness_N_per_m * (finger_reference_q_ - q(k)) -
+                                              gains_.finger_damping_Ns_per_m * qd(k);
+      const double force = tau_(k) + loop_force;
       tau_(k) = std::clamp(force, -gripper_force_limit_N_, gripper_force_limit_N_);
     }
   }

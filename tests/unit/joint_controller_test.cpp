@@ -105,7 +105,10 @@ TEST_F(JointControllerTest, FingersMoveTheirReferenceAtTheSetSpeedsAndSaturateAt
   // Told to open, it lets go at once (the reference restarts from the fingers) and opens faster.
   controller.CommandGripperWidth(g.max_width_m());
   tau = controller.Efforts(q, zero, 0.0, h);
-  EXPECT_NEAR(tau(g.left), gravity(g.left) + k * gains_.gripper_open_speed_mps * h, 1e-12);
+  // Opening, the loop is implicit in the step (finger_loop.h): k Δr / (1 + (c h + k h²) / m),
+  // m the WSG 50 finger's 0.05 kg.
+  const double c = gains_.finger_damping_Ns_per_m, m = 0.05;
+  EXPECT_NEAR(tau(g.left), gravity(g.left) + k * gains_.gripper_open_speed_mps * h / (1 + (c * h + k * h * h) / m), 1e-12);
   // Blocked (by the ring) while told to close, the reference runs on to the command and the
   // squeeze stops at the force limit: 0.02 m of reference at 2000 N/m would be 40 N.
   controller.Reset(q);
