@@ -219,7 +219,7 @@ const Eigen::VectorXd& JointController::Efforts(const Eigen::VectorXd& q, const 
     // finger needs. Closing or squeezing, the explicit spring: blocked by the ring the finger
     // does not move, and the implicit form would squeeze with only k e / (1 + (c h + k h²) / m).
     const FingerLoop loop = finger_loop(h);
-    const bool opening = q_cmd >= finger_reference_q_;
+    const bool opening = q_cmd > q_finger;
     for (const int k : {gripper_->left, gripper_->right}) {
       const double loop_force = opening ? FingerLoopForce(loop, finger_reference_q_, q(k), qd(k))
                                         : gains_.finger_stiffness_N_per_m * (finger_reference_q_ - q(k)) -
