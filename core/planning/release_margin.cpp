@@ -35,9 +35,9 @@ double TiltedTolerance(const Scene& scene, double tilt_rad) {
   return std::max(0.0, seen_m - scene.peg.radius_m);
 }
 
-ReleaseMargin ComputeReleaseMargin(const Scene& scene, const std::function<ReleaseState(double)>& state_at,
+ReleaseMargin ComputeReleaseMargin(const Scene& scene, const std::function<ReleaseSample(double)>& state_at,
                                    const Eigen::Vector3d& p_goal_W) {
-  const ReleaseState s0 = state_at(0.0);
+  const ReleaseSample s0 = state_at(0.0);
   const LandingPrediction l0 =
       PredictLanding(s0.p_W, s0.v_W, scene.gravity_W, scene.simulation.time_step_s, p_goal_W);
   if (!l0.crossing) throw PlanError(PlanFailure::kOther, "the release never comes down through the goal's height");
@@ -58,7 +58,7 @@ ReleaseMargin ComputeReleaseMargin(const Scene& scene, const std::function<Relea
   // Timing: the worse one-sided slope (the hand accelerates before the release, drops away after).
   double timing = 0.0;
   for (double dt : {kMarginTimeStep_s, -kMarginTimeStep_s}) {
-    const ReleaseState s = state_at(dt);
+    const ReleaseSample s = state_at(dt);
     const std::optional<Eigen::Vector3d> L = Landing(scene, s.p_W, s.v_W, p_goal_W);
     timing = std::max(timing, L ? (*L - L0).norm() / kMarginTimeStep_s : std::numeric_limits<double>::infinity());
   }
@@ -96,7 +96,7 @@ ReleaseMargin PlanReleaseMargin(const Scene& scene, const RobotModel& robot, con
     }
     const Eigen::Isometry3d X_WHeld = HeldPoseInHand(context, q);
     const FrameVelocity V = HeldVelocityInHand(context, q, qd);
-    return ReleaseState{.p_W = X_WHeld.translation(), .v_W = V.v_W, .w_W = V.w_W, .R_W = X_WHeld.linear()};
+    return ReleaseSample{.p_W = X_WHeld.translation(), .v_W = V.v_W, .w_W = V.w_W, .R_W = X_WHeld.linear()};
   };
   return ComputeReleaseMargin(scene, state_at, plan.p_goal_W);
 }

@@ -20,7 +20,7 @@
 namespace ringtoss {
 
 // The thrown object's state if it were released at the planned instant + δ.
-struct ReleaseState {
+struct ReleaseSample {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d w_W = Eigen::Vector3d::Zero();
@@ -49,7 +49,7 @@ double TiltedTolerance(const Scene& scene, double tilt_rad);
 // The margin of any release (state_at(δ) for δ in ±kMarginTimeStep_s) at the scene's gravity and
 // time step, aiming at p_goal_W. Throws PlanError when the planned release never comes down
 // through the goal's height.
-ReleaseMargin ComputeReleaseMargin(const Scene& scene, const std::function<ReleaseState(double)>& state_at,
+ReleaseMargin ComputeReleaseMargin(const Scene& scene, const std::function<ReleaseSample(double)>& state_at,
                                    const Eigen::Vector3d& p_goal_W);
 
 // The plan's: its trajectory (the throw, then the follow-through) around release_time_s.

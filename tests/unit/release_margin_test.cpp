@@ -38,7 +38,7 @@ Level LevelRelease(double h_s) {
 
 TEST(ReleaseMarginTest, LevelBallisticReleaseAtConstantVelocity) {
   const Level l = LevelRelease(1e-3);
-  auto state_at = [&](double dt) { return ReleaseState{.p_W = l.p0 + l.v0 * dt, .v_W = l.v0}; };
+  auto state_at = [&](double dt) { return ReleaseSample{.p_W = l.p0 + l.v0 * dt, .v_W = l.v0}; };
   const ReleaseMargin m = ComputeReleaseMargin(l.scene, state_at, l.goal);
   EXPECT_NEAR(m.hole_clearance_m, 0.10 - 0.03 - 0.02, 1e-15);
   EXPECT_EQ(m.tilt_rad, 0.0);
@@ -60,7 +60,7 @@ TEST(ReleaseMarginTest, LevelBallisticReleaseAtConstantVelocity) {
 TEST(ReleaseMarginTest, AnAcceleratingReleaseLandsFurtherByAT) {
   const Level l = LevelRelease(1e-4);
   const Eigen::Vector3d a(2.0, 1.0, 0.0);  // horizontal: the flight time stays T
-  auto state_at = [&](double dt) { return ReleaseState{.p_W = l.p0 + l.v0 * dt + 0.5 * a * dt * dt, .v_W = l.v0 + a * dt}; };
+  auto state_at = [&](double dt) { return ReleaseSample{.p_W = l.p0 + l.v0 * dt + 0.5 * a * dt * dt, .v_W = l.v0 + a * dt}; };
   const ReleaseMargin m = ComputeReleaseMargin(l.scene, state_at, l.goal);
   const double expected = (l.v0 + a * l.T).norm();
   // One-sided over 1 ms: off by a/2 * 1 ms at most.
@@ -76,7 +76,7 @@ TEST(ReleaseMarginTest, TiltNarrowsTheHole) {
   const Level l = LevelRelease(1e-3);
   // A ring spinning about a horizontal axis at w tilts by w T by the crossing.
   const Eigen::Vector3d w(0.4, 0.0, 0.0);
-  auto state_at = [&](double dt) { return ReleaseState{.p_W = l.p0 + l.v0 * dt, .v_W = l.v0, .w_W = w}; };
+  auto state_at = [&](double dt) { return ReleaseSample{.p_W = l.p0 + l.v0 * dt, .v_W = l.v0, .w_W = w}; };
   const ReleaseMargin m = ComputeReleaseMargin(l.scene, state_at, l.goal);
   EXPECT_NEAR(m.tilt_rad, 0.4 * l.T, 1e-6);
   EXPECT_NEAR(m.tolerance_m, TiltedTolerance(l.scene, 0.4 * l.T), 1e-9);
