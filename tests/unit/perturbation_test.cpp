@@ -174,8 +174,8 @@ TEST(PerturbPlanTest, AReleaseDelayDelaysTheFingersOpening) {
   ASSERT_LT(k0, nominal.size());
   ASSERT_LT(k1, moved.size());
   EXPECT_EQ(static_cast<long long>(k1) - static_cast<long long>(k0), 12);
-  // Before it opens, the delayed world's fingers are where the nominal's were.
-  EXPECT_EQ(nominal[k0 - 1], moved[k0 - 1]);
+  // When the nominal fingers have opened 1 mm, the delayed ones are still on the ring.
+  EXPECT_LT(moved[k0], moved[from] + 1e-4);
 }
 
 TEST(PerturbPlanTest, AJointOffsetBiasesEveryKnot) {

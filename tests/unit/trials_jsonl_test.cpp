@@ -48,7 +48,8 @@ TrialsRun SomeRun(std::size_t count) {
           .ideal_grasp = false,
           .game = "ring_over_peg",
           .scene = "scenes/ring_toss.yaml",
-          .setup_fingerprint = "0123456789abcdef"};
+          .setup_fingerprint = "0123456789abcdef",
+          .perturb = {}};
 }
 
 // A record with awkward numbers: no landing (NaN), a subnormal, a value needing 17 digits.
