@@ -173,7 +173,9 @@ TEST(PerturbPlanTest, AReleaseDelayDelaysTheFingersOpening) {
   const std::size_t k0 = OpeningStep(nominal, from), k1 = OpeningStep(moved, from);
   ASSERT_LT(k0, nominal.size());
   ASSERT_LT(k1, moved.size());
-  EXPECT_EQ(static_cast<long long>(k1) - static_cast<long long>(k0), 12);
+  // The command moves by exactly 12 steps; the 1 mm mark by 12 ± 1, since the opening finger's
+  // speed depends on how the ring still presses on it (the arm is at another point of its run).
+  EXPECT_NEAR(static_cast<double>(k1) - static_cast<double>(k0), 12.0, 1.0);
   // When the nominal fingers have opened 1 mm, the delayed ones are still on the ring.
   EXPECT_LT(moved[k0], moved[from] + 1e-4);
 }
