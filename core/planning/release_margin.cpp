@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/errors.h"
+#include "core/planning/thrown_flight.h"
 
 namespace ringtoss {
 namespace {
@@ -14,10 +15,22 @@ double Tilt(const Eigen::Matrix3d& R_W, const Eigen::Vector3d& up_W) {
   return std::acos(std::clamp(std::abs(R_W.col(2).dot(up_W)), 0.0, 1.0));
 }
 
+// The planner's own landing prediction (thrown_flight.h: the discrete flight, through the scene's
+// air when it is on; in vacuum PredictLanding bit for bit).
+LandingPrediction Predict(const ThrownFlight& flight, const ReleaseSample& s, const Eigen::Vector3d& v_W,
+                          const Eigen::Vector3d& p_goal_W) {
+  ReleaseState release;
+  release.X_WH.linear() = s.R_W;
+  release.X_WH.translation() = s.p_W;
+  release.v_W = v_W;
+  release.w_W = s.w_W;
+  return PredictThrownLanding(flight, release, p_goal_W);
+}
+
 // Landing point (the crossing of the goal's height); nullopt when it never comes down through it.
-std::optional<Eigen::Vector3d> Landing(const Scene& scene, const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W,
+std::optional<Eigen::Vector3d> Landing(const ThrownFlight& flight, const ReleaseSample& s, const Eigen::Vector3d& v_W,
                                        const Eigen::Vector3d& p_goal_W) {
-  const LandingPrediction l = PredictLanding(p_W, v_W, scene.gravity_W, scene.simulation.time_step_s, p_goal_W);
+  const LandingPrediction l = Predict(flight, s, v_W, p_goal_W);
   if (!l.crossing) return std::nullopt;
   return l.crossing->p_W;
 }
@@ -37,9 +50,10 @@ double TiltedTolerance(const Scene& scene, double tilt_rad) {
 
 ReleaseMargin ComputeReleaseMargin(const Scene& scene, const std::function<ReleaseSample(double)>& state_at,
                                    const Eigen::Vector3d& p_goal_W) {
+  const ThrownFlight flight = MakeThrownFlight(scene);
   const ReleaseSample s0 = state_at(0.0);
   const LandingPrediction l0 =
-      PredictLanding(s0.p_W, s0.v_W, scene.gravity_W, scene.simulation.time_step_s, p_goal_W);
+      Predict(flight, s0, s0.v_W, p_goal_W);
   if (!l0.crossing) throw PlanError(PlanFailure::kOther, "the release never comes down through the goal's height");
   const Eigen::Vector3d up_W = -scene.gravity_W.normalized();
   ReleaseMargin m;
@@ -59,7 +73,7 @@ ReleaseMargin ComputeReleaseMargin(const Scene& scene, const std::function<Relea
   double timing = 0.0;
   for (double dt : {kMarginTimeStep_s, -kMarginTimeStep_s}) {
     const ReleaseSample s = state_at(dt);
-    const std::optional<Eigen::Vector3d> L = Landing(scene, s.p_W, s.v_W, p_goal_W);
+    const std::optional<Eigen::Vector3d> L = Landing(flight, s, s.v_W, p_goal_W);
     timing = std::max(timing, L ? (*L - L0).norm() / kMarginTimeStep_s : std::numeric_limits<double>::infinity());
   }
   m.timing_sensitivity_m_per_s = timing;
@@ -68,8 +82,8 @@ ReleaseMargin ComputeReleaseMargin(const Scene& scene, const std::function<Relea
   bool all_land = true;
   for (int i = 0; i < 3; ++i) {
     const Eigen::Vector3d dv = kMarginVelocityStep_mps * Eigen::Vector3d::Unit(i);
-    const std::optional<Eigen::Vector3d> plus = Landing(scene, s0.p_W, s0.v_W + dv, p_goal_W);
-    const std::optional<Eigen::Vector3d> minus = Landing(scene, s0.p_W, s0.v_W - dv, p_goal_W);
+    const std::optional<Eigen::Vector3d> plus = Landing(flight, s0, s0.v_W + dv, p_goal_W);
+    const std::optional<Eigen::Vector3d> minus = Landing(flight, s0, s0.v_W - dv, p_goal_W);
     if (!plus || !minus) {
       all_land = false;
       break;

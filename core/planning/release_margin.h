@@ -1,7 +1,8 @@
 #pragma once
 // How much release error a plan tolerates: the landing tolerance (the hole's radius less the
 // peg's, narrowed by the thrown object's tilt at the crossing) less the planned landing error,
-// against the sensitivity of the landing point (the simulator's discrete flight, PredictLanding)
+// against the sensitivity of the landing point (the planner's own prediction, thrown_flight.h: the
+// discrete flight, through the scene's air when it is on)
 // to the release instant and to the release velocity, both by finite differences:
 //   timing: the release state taken along the plan's own trajectory δ = ±1 ms from the planned
 //     instant (late: the hand is already in its follow-through), the worse one-sided slope;

@@ -97,5 +97,17 @@ TEST(ReleaseMarginTest, APlansMarginStartsFromItsPlannedRelease) {
   EXPECT_GT(m.timing_margin_s, 0.0);
 }
 
+// In air the margin starts from the plan's own air-aimed landing, not the vacuum's (which lands
+// about 1.4 mm off there: air_plan_test).
+TEST(ReleaseMarginTest, InAirTheMarginUsesThePlannersAirFlight) {
+  const LoadedScene loaded = LoadSceneFile(RINGTOSS_SOURCE_DIR "/scenes/ring_toss_air.yaml");
+  ASSERT_TRUE(loaded.scene.air.enabled);
+  const Eigen::VectorXd q = InitialPositions(loaded.scene, loaded.robot);
+  const TossPlan plan = PlanToss(loaded.scene, loaded.robot, q, TossPlanOptions{});
+  const ReleaseMargin m = PlanReleaseMargin(loaded.scene, loaded.robot, plan);
+  EXPECT_NEAR(m.planned_error_m, plan.predicted.landing_error_m, 1e-9);
+  EXPECT_LT(m.planned_error_m, 1e-5);
+}
+
 }  // namespace
 }  // namespace ringtoss
