@@ -322,6 +322,13 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
         flight_time_s = air_aim->crossing.t_s;
         return true;
       };
+      auto out_of_reach = [&](const PoseIkResult& best) {
+        why_not.failure = PlanFailure::kOutOfReach;
+        why_not.reason = "the release at radius " + ShortestText(radius_m) + " m, height " +
+                         ShortestText(release_height_m) + " m is out of reach (best IK attempt " +
+                         FixedText(best.position_error_m, 4) + " m, " + FixedText(best.orientation_error_rad, 4) +
+                         " rad off)";
+      };
       // With air, first a probe of the vacuum's release pose: the air moves it by ~1 mm, and most
       // candidates are out of reach, where shooting (~8 ms, air_bench) would be wasted.
       double first_flip = 1.0;
@@ -335,11 +342,7 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
         }
         if (!probe.solved) {
           stage = kStageIk;
-          why_not.failure = PlanFailure::kOutOfReach;
-          why_not.reason = "the release at radius " + ShortestText(radius_m) + " m, height " +
-                    ShortestText(release_height_m) + " m is out of reach (best IK attempt " +
-                    FixedText(probe.position_error_m, 4) + " m, " + FixedText(probe.orientation_error_rad, 4) +
-                    " rad off)";
+          out_of_reach(probe);
           return std::nullopt;
         }
         ik_seed = probe.q;
@@ -366,11 +369,7 @@ ThrowPlan PlanCircularThrowAbout(const ThrowContext& context, const CircularThro
         if (release.solved) break;
       }
       if (!release.solved) {
-        why_not.failure = PlanFailure::kOutOfReach;
-        why_not.reason = "the release at radius " + ShortestText(radius_m) + " m, height " +
-                  ShortestText(release_height_m) + " m is out of reach (best IK attempt " +
-                  FixedText(release.position_error_m, 4) + " m, " + FixedText(release.orientation_error_rad, 4) +
-                  " rad off)";
+        out_of_reach(release);
         return std::nullopt;
       }
       stage = kStageTravel;
