@@ -560,15 +560,18 @@ ThrowPlan PlanSampledThrow(const ThrowContext& context, const SampledThrowOption
     ik_options.max_attempts = kIkAttempts;
     ik_options.timeout_ms = std::max(RemainingMs(deadline), 0.0);
     ik_options.rng_seed = ik_seed;
+    auto release_unreachable = [&](const PoseIkResult& best) {
+      ++stats.ik_failures;
+      stats.last_failure_kind = PlanFailure::kOutOfReach;
+      stats.last_failure = "release pose unreachable (IK error " + Fixed(best.position_error_m, 4) + " m, " +
+                           Fixed(best.orientation_error_rad, 4) + " rad)";
+    };
     std::optional<PoseIkResult> probe;
     if (flight.air.enabled) {
       probe = ik.Solve(RingReleasePose(p_r_W, throw_dir_W.normalized(), context.grasp_style, ring_axis_up), context.q_seed,
                        ik_options);
       if (!probe->solved) {
-        ++stats.ik_failures;
-        stats.last_failure_kind = PlanFailure::kOutOfReach;
-        stats.last_failure = "release pose unreachable (IK error " + Fixed(probe->position_error_m, 4) + " m, " +
-                             Fixed(probe->orientation_error_rad, 4) + " rad)";
+        release_unreachable(*probe);
         continue;
       }
     }
@@ -601,10 +604,7 @@ ThrowPlan PlanSampledThrow(const ThrowContext& context, const SampledThrowOption
 
     const PoseIkResult release = ik.Solve(X_WRing_r, probe ? probe->q : context.q_seed, ik_options);
     if (!release.solved) {
-      ++stats.ik_failures;
-      stats.last_failure_kind = PlanFailure::kOutOfReach;
-      stats.last_failure = "release pose unreachable (IK error " + Fixed(release.position_error_m, 4) + " m, " +
-                           Fixed(release.orientation_error_rad, 4) + " rad)";
+      release_unreachable(release);
       continue;
     }
     const PoseIkResult pre = ik.Solve(X_WRing_pre, release.q, ik_options);
