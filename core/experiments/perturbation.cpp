@@ -7,6 +7,7 @@
 
 #include "core/errors.h"
 #include "core/experiments/trial_random.h"
+#include "core/physics/toss_roles.h"
 #include "core/scene/robot_roles.h"
 #include "core/text/number_text.h"
 
@@ -196,7 +197,7 @@ void PerturbWorld(const Perturbation& p, const RobotModel& robot, Scene& scene, 
   X_WTarget.translation().x() += p.target_offset_m.x();
   X_WTarget.translation().y() += p.target_offset_m.y();
   (peg_game ? scene.peg.mass_kg : scene.ring.mass_kg) *= p.mass_factor;
-  const SceneBody thrown = peg_game ? SceneBody::kPeg : SceneBody::kRing;
+  const SceneBody thrown = RolesOf(scene.game).thrown;
   if (auto override = world.friction_overrides.find(thrown); override != world.friction_overrides.end()) {
     override->second.friction *= p.friction_factor;
   } else {
